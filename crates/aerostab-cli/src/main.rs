@@ -22,7 +22,7 @@ use clap::{Args, Parser, Subcommand};
 
 /// Lateral (yaw and roll) stability of tethered aerostats.
 #[derive(Debug, Parser)]
-#[command(name = "aerostab", version, about, long_about = None)]
+#[command(name = "aerostab", version, about, long_about = None, help_expected = true)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -50,6 +50,7 @@ enum Command {
     Validate(ValidateArgs),
     /// Estimate configuration values from a flight record (bounded Levenberg–Marquardt).
     Identify(IdentifyArgs),
+    /// Solve the equilibrium in a steady wind, linearise about it and print the yaw and roll modes.
     Stability(StabilityArgs),
     /// Print a built-in preset as commented TOML, to start a new configuration from.
     Preset {
@@ -60,9 +61,14 @@ enum Command {
 }
 
 /// The configuration and its overrides, shared by every command that reads one.
+///
+/// `about = None`: flattened into a subcommand, this doc comment would
+/// otherwise become that subcommand's description whenever its variant has
+/// none.
 #[derive(Debug, Args)]
+#[command(about = None, long_about = None)]
 struct ConfigArgs {
-    /// A TOML configuration; without it the built-in `paper` preset is used.
+    /// A TOML configuration file (default: the built-in `paper` preset).
     config: Option<PathBuf>,
     /// Override any configuration value by its dotted key, written as in TOML
     /// (e.g. --set payload.mass_kg=250 --set added_mass.method=lamb).
@@ -74,13 +80,16 @@ struct ConfigArgs {
 struct SimulateArgs {
     #[command(flatten)]
     config: ConfigArgs,
-    /// Wind speed, m/s (sets run.wind_speed_m_s; 0 is the free roll pendulum).
+    /// Wind speed, m/s (sets run.wind_speed_m_s; default: the configuration's, 10 on
+    /// the preset; 0 is the free roll pendulum).
     #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
     wind_speed: Option<String>,
-    /// Initial relative yaw, deg (sets run.beta0_deg).
+    /// Initial relative yaw β0, deg (sets run.beta0_deg; default: the configuration's,
+    /// 45 on the preset).
     #[arg(long = "beta0-deg", value_name = "DEG", allow_hyphen_values = true)]
     beta0_deg: Option<String>,
-    /// Simulated time, s (sets run.duration_s).
+    /// Simulated time, s (sets run.duration_s; default: the configuration's, 100 on
+    /// the preset).
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     duration: Option<String>,
     /// Write timeseries.csv, response.svg and metrics.json into this folder.
@@ -95,18 +104,37 @@ struct SimulateArgs {
 struct StabilityArgs {
     #[command(flatten)]
     config: ConfigArgs,
+    /// Steady wind speed of the equilibrium, m/s (sets run.wind_speed_m_s; default:
+    /// the configuration's, 10 on the preset).
     #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
     wind_speed: Option<String>,
+    /// Root locus: every eigenvalue over a configuration key, its values a list
+    /// `1,2,5`, a range `a:b:step` or `linspace(a,b,n)`; figures go to --out.
     #[arg(long, value_name = "KEY=SPEC", allow_hyphen_values = true)]
     locus: Option<String>,
+    /// Damping boundary: the value of KEY in [MIN, MAX] where the least-damped mode's
+    /// damping ratio crosses --zeta (20 scan intervals, then bisection).
     #[arg(long, value_name = "KEY=MIN:MAX", allow_hyphen_values = true)]
     boundary: Option<String>,
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    /// Damping ratio ζ, in [-1, 1], that --boundary looks for; 0 is the onset of
+    /// instability.
+    #[arg(
+        long,
+        value_name = "Z",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
     zeta: f64,
+    /// Check the linear modes against the nonlinear model: excite each oscillatory mode
+    /// alone (0.5° along its shape) and measure its frequency and decay.
     #[arg(long)]
     check: bool,
+    /// With --locus: write locus.svg/.png and modes.svg/.png (ζ and ω_n of each mode)
+    /// into this folder.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// Print one JSON object (analysis, and check, locus and boundary when asked)
+    /// instead of the table.
     #[arg(long)]
     json: bool,
 }
@@ -172,6 +200,8 @@ struct OptimizeArgs {
     /// Write the objective along each variable (SVG and PNG) here.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// Print one JSON object (optimum, objective value, evaluations, metrics) instead of
+    /// the summary.
     #[arg(long)]
     json: bool,
 }
@@ -184,6 +214,8 @@ struct ReproduceArgs {
     /// Worker threads (default: all cores).
     #[arg(long, value_name = "N")]
     threads: Option<usize>,
+    /// Print one JSON object (each statement's verdict, the optimum payload station)
+    /// instead of the list.
     #[arg(long)]
     json: bool,
 }
@@ -315,6 +347,7 @@ struct SynthArgs {
     /// Seed of the random wind, jitter and noise (ChaCha8).
     #[arg(long, value_name = "N", default_value_t = 1)]
     seed: u64,
+    /// Print one JSON object describing the record written instead of the summary line.
     #[arg(long)]
     json: bool,
 }
@@ -326,13 +359,15 @@ struct ValidateArgs {
     /// The flight record (CSV with a header).
     #[arg(long, value_name = "FLIGHT.csv")]
     record: PathBuf,
-    /// Column mapping FIELD=COLUMN[:UNIT], comma-separated (fields: time,
-    /// wind_speed, wind_direction, yaw, roll; units s|ms|min, m_s|km_h|kn, deg|rad).
+    /// Column mapping `FIELD=COLUMN[:UNIT]`, comma-separated (fields: time,
+    /// wind_speed, wind_direction, yaw, roll; units s|ms|min, m_s|km_h|kn, deg|rad;
+    /// default: time_s, wind_speed_m_s, wind_direction_deg, yaw_deg, roll_deg).
     #[arg(long, value_name = "FIELD=COLUMN[:UNIT],...")]
     map: Vec<String>,
     /// Write comparison.csv, comparison.svg/.png and validation.json here.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// Print one JSON object (the statistics of validation.json) instead of the table.
     #[arg(long)]
     json: bool,
 }
@@ -362,6 +397,8 @@ struct IdentifyArgs {
     /// and the comparison after the fit here.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// Print one JSON object (the estimates and fit of identification.json) instead of
+    /// the table.
     #[arg(long)]
     json: bool,
 }
@@ -432,5 +469,40 @@ fn main() -> ExitCode {
             eprintln!("error: {}", f.message);
             ExitCode::from(f.code)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    use super::Cli;
+
+    /// Clap's own consistency checks, which with `help_expected` include
+    /// that every argument of every subcommand has help text.
+    #[test]
+    fn the_command_line_is_consistent_and_every_argument_has_help() {
+        Cli::command().debug_assert();
+    }
+
+    /// `help_expected` does not look at subcommands: each must say what it
+    /// does, in words of its own.
+    #[test]
+    fn every_subcommand_has_a_description_of_its_own() {
+        fn walk(cmd: &clap::Command, path: &str, seen: &mut Vec<(String, String)>) {
+            for sub in cmd.get_subcommands() {
+                let path = format!("{path} {}", sub.get_name());
+                let about = sub.get_about().map(ToString::to_string).unwrap_or_default();
+                assert!(!about.trim().is_empty(), "`{path}` has no description");
+                if let Some((other, _)) = seen.iter().find(|(_, a)| *a == about) {
+                    panic!("`{path}` and `{other}` share the description `{about}`");
+                }
+                seen.push((path.clone(), about));
+                walk(sub, &path, seen);
+            }
+        }
+        let mut seen = Vec::new();
+        walk(&Cli::command(), "aerostab", &mut seen);
+        assert!(seen.len() >= 12, "{seen:?}");
     }
 }
