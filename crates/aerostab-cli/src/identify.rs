@@ -2,45 +2,30 @@
 //! by bounded Levenberg–Marquardt on the attitude residual.
 
 use aerostab::identification::Settings;
-use aerostab_io::identify::{FreeKey, Setup, identify as run_identify};
+use aerostab_io::identify::{FreeKey, IdentifyError, Setup, identify as run_identify};
 use aerostab_io::output::write_atomic;
+use aerostab_io::study::Bounds;
+use aerostab_io::{KeyPathError, load};
 use serde_json::json;
 
 use crate::validate::{read_record, record_line, stats_json, stats_table, write_comparison};
 use crate::{Failure, IdentifyArgs, read_source};
 
-fn parse_bounds(items: &[String]) -> Result<Vec<(String, f64, f64)>, Failure> {
-    items
-        .iter()
-        .map(|item| {
-            let bad = || {
-                Failure::input(format!(
-                    "--bounds {item}: expected KEY=MIN:MAX with numbers MIN < MAX"
-                ))
-            };
-            let (key, range) = item.split_once('=').ok_or_else(bad)?;
-            let (lo, hi) = range.split_once(':').ok_or_else(bad)?;
-            let lo: f64 = lo.trim().parse().map_err(|_| bad())?;
-            let hi: f64 = hi.trim().parse().map_err(|_| bad())?;
-            if lo.is_nan() || hi.is_nan() || lo >= hi {
-                return Err(bad());
-            }
-            Ok((key.trim().to_owned(), lo, hi))
-        })
-        .collect()
-}
-
 pub fn identify(args: &IdentifyArgs) -> Result<(), Failure> {
     let (name, text) = read_source(&args.config)?;
     let record = read_record(&args.record, &args.map)?;
-    let bounds = parse_bounds(&args.bounds)?;
+    let bounds: Vec<Bounds> = args
+        .bounds
+        .iter()
+        .map(|b| Bounds::parse("--bounds", b).map_err(|e| Failure::input(e.to_string())))
+        .collect::<Result<_, _>>()?;
     let keys: Vec<String> = args
         .free
         .iter()
         .map(|k| k.trim().to_owned())
         .filter(|k| !k.is_empty())
         .collect();
-    for (key, _, _) in &bounds {
+    for Bounds { key, .. } in &bounds {
         if !keys.contains(key) {
             return Err(Failure::input(format!(
                 "--bounds {key}: not a --free key (the free keys are {})",
@@ -53,27 +38,34 @@ pub fn identify(args: &IdentifyArgs) -> Result<(), Failure> {
         .map(|k| {
             let (lo, hi) = bounds
                 .iter()
-                .find(|(b, _, _)| b == k)
-                .map_or((f64::NEG_INFINITY, f64::INFINITY), |(_, lo, hi)| (*lo, *hi));
-            FreeKey {
-                key: k.clone(),
+                .find(|b| &b.key == k)
+                .map_or((f64::NEG_INFINITY, f64::INFINITY), |b| (b.lo, b.hi));
+            Ok(FreeKey {
+                key: k
+                    .parse()
+                    .map_err(|e: KeyPathError| Failure::input(format!("--free {k}: {e}")))?,
                 lo,
                 hi,
-            }
+            })
         })
-        .collect();
+        .collect::<Result<_, Failure>>()?;
+    let loaded = load(&name, &text, &args.config.sets)?;
     let setup = Setup {
-        name: &name,
+        loaded: &loaded,
         text: &text,
         sets: &args.config.sets,
     };
     let settings = Settings::default();
-    let result = run_identify(&setup, &free, &record.flight, &settings).map_err(Failure::input)?;
+    let result = run_identify(&setup, &free, &record.flight, &settings).map_err(|e| match e {
+        IdentifyError::Case(c) => Failure::from(c),
+        other => Failure::input(other.to_string()),
+    })?;
     let e = &result.estimate;
     // The initial attitude is estimated with the keys (the first sample is noisy).
-    let names: Vec<String> = keys
+    let names: Vec<String> = result
+        .keys
         .iter()
-        .cloned()
+        .map(ToString::to_string)
         .chain([
             "initial_yaw_offset_deg".to_owned(),
             "initial_roll_offset_deg".to_owned(),

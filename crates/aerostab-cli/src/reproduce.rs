@@ -8,57 +8,61 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use aerostab::studies::{
-    TABLE_8, Verdict, judge_baseline, judge_direction_study, judge_payload_study, judge_speed_study,
+    BASELINE_BETA0_DEG, PAYLOAD_STATIONS_M, PaperStudy, SETTLING_FRACTION, StudyDesign, TABLE_8,
+    Verdict, judge_baseline, judge_direction_study, judge_payload_study, judge_speed_study,
+    paper_studies, yaw_band_deg,
 };
-use aerostab_io::case::{CaseOutcome, CaseSetup};
+use aerostab_io::Value;
+use aerostab_io::case::{CaseError, CaseOutcome, CaseSetup};
 use aerostab_io::objective::Objective;
+use aerostab_io::optimize::optimize;
 use aerostab_io::output::{timeseries_csv, write_atomic};
 use aerostab_io::preset;
-use aerostab_io::study::{Axis, Combine, Plan, StudyOptions, run_study};
-use rayon::prelude::*;
+use aerostab_io::study::{Axis, Bounds, Combine, Plan, StudyOptions, run_study};
 use serde_json::json;
 
-use crate::sweep::{Runner, run_optimize, study_figures, write_figure};
+use crate::sweep::{Runner, study_figures, write_figure};
 use crate::{Failure, ReproduceArgs};
 
-const PAYLOAD_KEY: &str = "payload.position_m[0]";
-
+/// A study of the paper, run.
 struct Study {
-    name: &'static str,
-    dir: &'static str,
-    key: &'static str,
-    label: &'static str,
-    values: Vec<f64>,
-    outcomes: Vec<Result<CaseOutcome, String>>,
+    design: StudyDesign,
+    outcomes: Vec<Result<CaseOutcome, CaseError>>,
 }
 
-fn run_cases(setup: &CaseSetup, key: &str, values: &[f64]) -> Vec<Result<CaseOutcome, String>> {
-    let keys = [key.to_owned()];
-    values.par_iter().map(|v| setup.run(&keys, &[*v])).collect()
-}
-
-/// Writes the study's rows through the study engine (CSV and Parquet) and its figures.
-fn write_study(
+/// Runs a study once through the study engine (CSV and Parquet in its
+/// folder), keeping each case's outcome for the figures and verdicts.
+fn run_paper_study(
     out: &Path,
-    setup: &CaseSetup,
-    study: &Study,
+    base: &CaseSetup,
+    design: StudyDesign,
     threads: Option<usize>,
-    band: Option<f64>,
-) -> Result<(), Failure> {
-    let dir = out.join(study.dir);
-    // A fresh folder each time: reproduce always recomputes.
-    let _ = std::fs::remove_dir_all(&dir);
+) -> Result<Study, Failure> {
+    let dir = out.join(design.slug);
     std::fs::create_dir_all(&dir)
         .map_err(|e| Failure::run(format!("cannot create {}: {e}", dir.display())))?;
+    let setup = match design.beta0_deg {
+        Some(beta0) => {
+            let mut loaded = base.loaded().clone();
+            loaded.set(
+                "reproduce",
+                &"run.beta0_deg".parse()?,
+                &Value::Number(beta0),
+            )?;
+            CaseSetup::from_loaded(loaded, preset::PAPER, &[format!("run.beta0_deg={beta0}")])
+        }
+        None => base.clone(),
+    }
+    .with_origin("reproduce");
     let plan = Plan::new(
-        vec![Axis::new(study.key, study.values.clone()).map_err(|e| Failure::run(e.to_string()))?],
+        vec![
+            Axis::new(design.key, design.values.clone())
+                .map_err(|e| Failure::run(e.to_string()))?,
+        ],
         Combine::Grid,
     )
     .map_err(|e| Failure::run(e.to_string()))?;
-    let runner = Runner {
-        setup: setup.clone(),
-        keys: vec![study.key.to_owned()],
-    };
+    let runner = Runner::new(setup.clone(), vec![design.key.parse()?], true);
     let options = StudyOptions {
         out_dir: &dir,
         threads,
@@ -67,14 +71,22 @@ fn write_study(
         cancel: None,
     };
     run_study(&plan, &runner, &options, &|_| {}).map_err(|e| Failure::run(e.to_string()))?;
+    let outcomes = runner.into_outcomes();
     study_figures(
         &dir,
-        study.name,
-        study.label,
-        &study.values,
-        &study.outcomes,
-        band,
-    )
+        design.name,
+        design.label,
+        &design.values,
+        &outcomes,
+        design.figure_band_deg,
+    )?;
+    Ok(Study { design, outcomes })
+}
+
+impl From<aerostab_io::KeyPathError> for Failure {
+    fn from(e: aerostab_io::KeyPathError) -> Self {
+        Failure::run(e.to_string())
+    }
 }
 
 fn metrics_of(study: &Study) -> Vec<aerostab::metrics::Metrics> {
@@ -97,6 +109,13 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<(), Failure> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out/reproduce"));
+    // Never write over an earlier run: its files would mix with this one's.
+    if std::fs::read_dir(&out).is_ok_and(|mut d| d.next().is_some()) {
+        return Err(Failure::input(format!(
+            "{} already holds files (an earlier reproduce?); remove it, or choose another folder with --out",
+            out.display()
+        )));
+    }
     std::fs::create_dir_all(&out)
         .map_err(|e| Failure::run(format!("cannot create {}: {e}", out.display())))?;
     if let Some(n) = args.threads {
@@ -105,18 +124,23 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<(), Failure> {
             .num_threads(n)
             .build_global();
     }
-    let setup = CaseSetup::new("preset paper", preset::PAPER, &[]);
-    let band = 0.05 * 45.0;
+    let setup = CaseSetup::new("preset paper", preset::PAPER, &[])?.with_origin("reproduce");
+    let band = yaw_band_deg();
 
     // Baseline (Figure 7).
-    let baseline = setup.run(&[], &[]).map_err(Failure::run)?;
+    let baseline = setup.run(&[], &[])?;
     let base_dir = out.join("baseline");
     std::fs::create_dir_all(&base_dir).map_err(|e| Failure::run(e.to_string()))?;
     let csv =
         timeseries_csv(&baseline.simulation.samples).map_err(|e| Failure::run(e.to_string()))?;
     write_atomic(&base_dir.join("timeseries.csv"), &csv)
         .map_err(|e| Failure::run(e.to_string()))?;
-    let svg = crate::simulate::response_figure(&baseline.simulation, "preset paper", 45.0, 0.05)?;
+    let svg = crate::simulate::response_figure(
+        &baseline.simulation,
+        "preset paper",
+        BASELINE_BETA0_DEG,
+        SETTLING_FRACTION,
+    )?;
     write_figure(&base_dir, "response", &svg)?;
     let final_roll = baseline
         .simulation
@@ -125,65 +149,32 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<(), Failure> {
         .map_or(0.0, |s| s.roll_deg);
     let mut verdicts: Vec<Verdict> = judge_baseline(&baseline.simulation.metrics, final_roll, band);
 
-    // The three studies.
-    let mut studies = vec![
-        Study {
-            name: "payload study (β0 = 45°, 10 m/s)",
-            dir: "payload",
-            key: PAYLOAD_KEY,
-            label: "R_GLx (m)",
-            values: (1..=7).map(|i| -(i as f64)).collect(),
-            outcomes: Vec::new(),
-        },
-        Study {
-            name: "wind-direction study (10 m/s)",
-            dir: "direction",
-            key: "run.beta0_deg",
-            label: "φ_w (deg)",
-            values: vec![10.0, 20.0, 30.0, 40.0, 50.0],
-            outcomes: Vec::new(),
-        },
-        Study {
-            name: "wind-speed study (φ_w = 40°)",
-            dir: "speed",
-            key: "run.wind_speed_m_s",
-            label: "v_w (m/s)",
-            values: (0..=6).map(|i| 5.0 + 2.5 * i as f64).collect(),
-            outcomes: Vec::new(),
-        },
-    ];
-    let speed_setup = CaseSetup::new(
-        "preset paper",
-        preset::PAPER,
-        &["run.beta0_deg=40".to_owned()],
-    );
-    for study in &mut studies {
-        let s = if study.dir == "speed" {
-            &speed_setup
-        } else {
-            &setup
-        };
-        study.outcomes = run_cases(s, study.key, &study.values);
-    }
-    for study in &studies {
-        let s = if study.dir == "speed" {
-            &speed_setup
-        } else {
-            &setup
-        };
-        let band =
-            (study.dir != "direction").then_some(if study.dir == "speed" { 2.0 } else { band });
-        write_study(&out, s, study, args.threads, band)?;
-    }
+    // The three studies, each run once.
+    let studies: Vec<Study> = paper_studies()
+        .into_iter()
+        .map(|design| run_paper_study(&out, &setup, design, args.threads))
+        .collect::<Result<_, _>>()?;
 
     // The optimum over the payload station, by the paper's weighting.
     let objective = Objective::paper();
-    let optimum = run_optimize(
+    let (lo, hi) = PAYLOAD_STATIONS_M
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+            (lo.min(*x), hi.max(*x))
+        });
+    let bounds = [Bounds {
+        key: paper_studies()[0].key.to_owned(),
+        lo,
+        hi,
+    }];
+    // 13 scan points: the seven stations and the midpoints between them.
+    let optimum = optimize(
         &setup,
-        &[(PAYLOAD_KEY.to_owned(), -7.0, -1.0)],
+        &bounds,
         &objective,
-        13,
-    )?;
+        2 * PAYLOAD_STATIONS_M.len() - 1,
+    )
+    .map_err(|e| Failure::run(e.to_string()))?;
     let opt_dir = out.join("optimum");
     std::fs::create_dir_all(&opt_dir).map_err(|e| Failure::run(e.to_string()))?;
     let finite: Vec<(f64, f64)> = optimum.slices[0]
@@ -204,14 +195,14 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<(), Failure> {
     let payload_metrics = metrics_of(&studies[0]);
     let best = objective.best(&payload_metrics);
     verdicts.extend(judge_payload_study(&payload_metrics, best, band));
-    verdicts.extend(judge_direction_study(
-        &studies[1].values,
-        &metrics_of(&studies[1]),
-    ));
-    verdicts.extend(judge_speed_study(
-        &studies[2].values,
-        &metrics_of(&studies[2]),
-    ));
+    for study in &studies[1..] {
+        let metrics = metrics_of(study);
+        verdicts.extend(match study.design.study {
+            PaperStudy::Direction => judge_direction_study(&study.design.values, &metrics),
+            PaperStudy::Speed => judge_speed_study(&study.design.values, &metrics),
+            PaperStudy::Payload => Vec::new(),
+        });
+    }
 
     // Table 8 beside aerostab's trim and inertia.
     let mut table8 = String::from(

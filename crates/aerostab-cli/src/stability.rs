@@ -4,35 +4,54 @@
 use std::path::Path;
 
 use aerostab::Model;
-use aerostab::simulation::simulate_model;
-use aerostab::stability::{
-    Analysis, Mode, analyse, find_crossing, measure_oscillation, nonlinear_check,
-};
-use aerostab_io::load;
-use aerostab_io::study::Axis;
+use aerostab::stability::{Analysis, Mode, analyse, find_crossing, nonlinear_check, step_check};
+use aerostab_io::study::{Axis, Bounds};
+use aerostab_io::{KeyPath, LoadedConfig, load};
 use serde_json::{Value, json};
 
 use crate::plot::{ModeTrend, locus_svg, mode_trends_svg};
 use crate::sweep::write_figure;
 use crate::{Failure, StabilityArgs, read_source};
 
-/// Loads with the overrides plus `extra`, builds the model and analyses it.
-fn analyse_with(
-    args: &StabilityArgs,
-    extra: &[String],
-) -> Result<(Model, aerostab::RunSpec, Analysis), Failure> {
+/// The most points a locus may have: each is an equilibrium and an
+/// eigen-analysis (about a millisecond), and a figure shows no more.
+const MAX_LOCUS_POINTS: usize = 10_000;
+
+/// The configuration with its overrides and `--wind-speed`, parsed once.
+fn base(args: &StabilityArgs) -> Result<LoadedConfig, Failure> {
     let (name, text) = read_source(&args.config)?;
     let mut sets = args.config.sets.clone();
     if let Some(v) = &args.wind_speed {
         sets.push(format!("run.wind_speed_m_s={v}"));
     }
-    sets.extend_from_slice(extra);
-    let loaded = load(&name, &text, &sets).map_err(|e| Failure::input(e.to_string()))?;
-    let (aerostat, run) = loaded.inputs().map_err(|e| Failure::input(e.to_string()))?;
+    Ok(load(&name, &text, &sets)?)
+}
+
+/// Builds the model of `loaded` and analyses it.
+fn analyse_loaded(loaded: &LoadedConfig) -> Result<(Model, aerostab::RunSpec, Analysis), Failure> {
+    let name = loaded.name();
+    let (aerostat, run) = loaded.inputs()?;
     let model =
         Model::new(&aerostat, run.pitch_rad).map_err(|e| Failure::input(format!("{name}: {e}")))?;
     let an = analyse(&model, &run.wind).map_err(|e| Failure::run(format!("{name}: {e}")))?;
     Ok((model, run, an))
+}
+
+/// `base` with `key = value` (given by `origin`), analysed.
+fn analyse_at(
+    base: &LoadedConfig,
+    origin: &str,
+    key: &KeyPath,
+    value: f64,
+) -> Result<Analysis, Failure> {
+    let mut loaded = base.clone();
+    loaded.set(origin, key, &aerostab_io::Value::Number(value))?;
+    analyse_loaded(&loaded).map(|(_, _, an)| an)
+}
+
+fn key_path(origin: &str, key: &str) -> Result<KeyPath, Failure> {
+    key.parse()
+        .map_err(|e: aerostab_io::KeyPathError| Failure::input(format!("{origin} {key}: {e}")))
 }
 
 fn opt(x: Option<f64>) -> String {
@@ -63,7 +82,19 @@ fn mode_table(modes: &[Mode]) -> String {
 }
 
 pub fn stability(args: &StabilityArgs) -> Result<(), Failure> {
-    let (model, run, an) = analyse_with(args, &[])?;
+    if !(args.zeta.is_finite() && (-1.0..=1.0).contains(&args.zeta)) {
+        return Err(Failure::input(format!(
+            "--zeta {}: a damping ratio to look for must be a finite number in [-1, 1]",
+            args.zeta
+        )));
+    }
+    if args.out.is_some() && args.locus.is_none() {
+        return Err(Failure::input(
+            "--out writes the root-locus figures: give it with --locus KEY=SPEC",
+        ));
+    }
+    let loaded = base(args)?;
+    let (model, run, an) = analyse_loaded(&loaded)?;
     let mut out = json!({ "analysis": an });
     let mut text = String::new();
     let e = &an.equilibrium;
@@ -94,12 +125,12 @@ pub fn stability(args: &StabilityArgs) -> Result<(), Failure> {
         text += &t;
     }
     if let Some(spec) = &args.locus {
-        let (l, t) = locus(args, spec)?;
+        let (l, t) = locus(args, &loaded, spec)?;
         out["locus"] = l;
         text += &t;
     }
     if let Some(spec) = &args.boundary {
-        let (b, t) = boundary(args, spec)?;
+        let (b, t) = boundary(args, &loaded, spec)?;
         out["boundary"] = b;
         text += &t;
     }
@@ -148,32 +179,13 @@ fn check(
             rel(c.measured.decay_rate_1_s, c.predicted_decay_rate_1_s),
         );
     }
-    let e = &an.equilibrium;
-    let mut spec = run.clone();
-    spec.beta0_rad = (e.beta_deg + 1.0).to_radians();
-    spec.phi0_rad = (e.roll_deg + 0.5).to_radians();
-    spec.yaw_rate0_rad_s = 0.0;
-    spec.roll_rate0_rad_s = 0.0;
-    spec.duration_s = 120.0;
-    spec.output_interval_s = 0.01;
-    let sim = simulate_model(model, &spec).map_err(|er| Failure::run(er.to_string()))?;
-    let t: Vec<f64> = sim.samples.iter().map(|s| s.t_s).collect();
-    let yaw: Vec<f64> = sim
-        .samples
-        .iter()
-        .map(|s| s.beta_deg - e.beta_deg)
-        .collect();
-    let roll: Vec<f64> = sim
-        .samples
-        .iter()
-        .map(|s| s.roll_deg - e.roll_deg)
-        .collect();
-    let (my, mr) = (
-        measure_oscillation(&t, &yaw),
-        measure_oscillation(&t, &roll),
-    );
+    let step = step_check(model, run, an).map_err(|e| Failure::run(e.to_string()))?;
+    let (my, mr) = (step.yaw, step.roll);
     text += &format!(
-        "  step β_eq + 1°, φ_eq + 0.5° from rest, 120 s (modes mixed): ψ ω {} decay {}; φ ω {} decay {}\n",
+        "  step β_eq + {}°, φ_eq + {}° from rest, {} s (modes mixed): ψ ω {} decay {}; φ ω {} decay {}\n",
+        step.beta_step_deg,
+        step.roll_step_deg,
+        step.duration_s,
         opt(my.frequency_rad_s),
         opt(my.decay_rate_1_s),
         opt(mr.frequency_rad_s),
@@ -190,9 +202,20 @@ fn check(
     ))
 }
 
-fn locus(args: &StabilityArgs, spec: &str) -> Result<(Value, String), Failure> {
-    let axis = Axis::parse(spec).map_err(|e| Failure::input(e.to_string()))?;
+fn locus(
+    args: &StabilityArgs,
+    loaded: &LoadedConfig,
+    spec: &str,
+) -> Result<(Value, String), Failure> {
+    let axis = Axis::parse_as("--locus", spec).map_err(|e| Failure::input(e.to_string()))?;
+    if axis.len() > MAX_LOCUS_POINTS {
+        return Err(Failure::input(format!(
+            "--locus {spec}: {} points, more than the {MAX_LOCUS_POINTS} a locus may have",
+            axis.len()
+        )));
+    }
     let key = axis.key().to_owned();
+    let path = key_path("--locus", &key)?;
     let mut points = Vec::new();
     let mut trends: Vec<ModeTrend> = Vec::new();
     let mut rows = Vec::new();
@@ -201,7 +224,7 @@ fn locus(args: &StabilityArgs, spec: &str) -> Result<(Value, String), Failure> {
         "value", "verdict"
     );
     for &p in axis.values() {
-        let (_, _, an) = analyse_with(args, &[format!("{key}={p}")])?;
+        let an = analyse_at(loaded, "--locus", &path, p)?;
         let mut line = format!("  {p:>10.4}  {:<8}", an.verdict);
         for m in &an.modes {
             points.push((p, m.eigenvalue_re_1_s, m.eigenvalue_im_rad_s));
@@ -237,16 +260,18 @@ fn locus(args: &StabilityArgs, spec: &str) -> Result<(Value, String), Failure> {
     Ok((json!({ "key": key, "points": rows }), text))
 }
 
-fn boundary(args: &StabilityArgs, spec: &str) -> Result<(Value, String), Failure> {
-    let bad = || Failure::input(format!("--boundary takes KEY=MIN:MAX, not `{spec}`"));
-    let (key, range) = spec.split_once('=').ok_or_else(bad)?;
-    let (a, b) = range.split_once(':').ok_or_else(bad)?;
-    let lo: f64 = a.trim().parse().map_err(|_| bad())?;
-    let hi: f64 = b.trim().parse().map_err(|_| bad())?;
+fn boundary(
+    args: &StabilityArgs,
+    loaded: &LoadedConfig,
+    spec: &str,
+) -> Result<(Value, String), Failure> {
+    let bounds = Bounds::parse("--boundary", spec).map_err(|e| Failure::input(e.to_string()))?;
+    let (key, lo, hi) = (bounds.key.as_str(), bounds.lo, bounds.hi);
+    let path = key_path("--boundary", key)?;
     let z = args.zeta;
     let g = |p: f64| {
-        analyse_with(args, &[format!("{key}={p}")])
-            .map(|(_, _, an)| an.least_damped_mode().damping_ratio - z)
+        analyse_at(loaded, "--boundary", &path, p)
+            .map(|an| an.least_damped_mode().damping_ratio - z)
     };
     let found = find_crossing(g, lo, hi, 20, 1e-6 * (hi - lo).abs().max(1e-12))?;
     let text = match found {

@@ -1,13 +1,19 @@
 //! `aerostab sweep` and `aerostab optimize`: studies over configuration keys.
 
+use std::collections::BTreeMap;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
-use aerostab::optimum::minimize;
-use aerostab_io::case::{CaseOutcome, CaseSetup, columns};
+use aerostab::optimum::OptimumError;
+use aerostab_io::case::{CaseError, CaseOutcome, CaseSetup, columns, key_paths};
 use aerostab_io::objective::Objective;
+use aerostab_io::optimize::{OptimizeError, optimize as optimize_keys};
 use aerostab_io::output::write_atomic;
-use aerostab_io::study::{Axis, CaseRunner, Combine, Plan, Progress, StudyOptions, run_study};
+use aerostab_io::study::{
+    Axis, Bounds, CaseFailure, CaseRunner, Combine, Plan, Progress, StudyOptions, run_study,
+};
+use aerostab_io::{ConfigError, KeyPath};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::json;
 
@@ -16,10 +22,30 @@ use crate::plot::{
 };
 use crate::{ConfigArgs, Failure, OptimizeArgs, SweepArgs, read_source};
 
-/// Runs cases of one configuration for the study engine.
+/// Runs cases of one configuration for the study engine; keeps each case's
+/// outcome when asked, for the figures of a small study (so no case runs twice).
 pub struct Runner {
     pub setup: CaseSetup,
-    pub keys: Vec<String>,
+    pub keys: Vec<KeyPath>,
+    kept: Option<Mutex<BTreeMap<usize, Result<CaseOutcome, CaseError>>>>,
+}
+
+impl Runner {
+    pub fn new(setup: CaseSetup, keys: Vec<KeyPath>, keep: bool) -> Self {
+        Self {
+            setup,
+            keys,
+            kept: keep.then(|| Mutex::new(BTreeMap::new())),
+        }
+    }
+
+    /// The kept outcomes in case order (empty unless kept).
+    pub fn into_outcomes(self) -> Vec<Result<CaseOutcome, CaseError>> {
+        self.kept
+            .map(|m| m.into_inner().unwrap_or_else(|p| p.into_inner()))
+            .map(|m| m.into_values().collect())
+            .unwrap_or_default()
+    }
 }
 
 impl CaseRunner for Runner {
@@ -27,30 +53,43 @@ impl CaseRunner for Runner {
         columns()
     }
 
-    fn run(&self, _index: usize, inputs: &[f64]) -> Result<Vec<Option<f64>>, String> {
-        self.setup.run(&self.keys, inputs).map(|o| o.row())
+    fn run(&self, index: usize, inputs: &[f64]) -> Result<Vec<Option<f64>>, CaseFailure> {
+        let outcome = self.setup.run(&self.keys, inputs);
+        let row = outcome.as_ref().map(CaseOutcome::row).map_err(Clone::clone);
+        if let Some(kept) = &self.kept {
+            kept.lock()
+                .unwrap_or_else(|p| p.into_inner())
+                .insert(index, outcome);
+        }
+        Ok(row?)
     }
 }
 
-/// The configuration named by `args`, checked by loading it once.
+impl From<CaseError> for Failure {
+    fn from(e: CaseError) -> Self {
+        match e {
+            CaseError::Config(_) | CaseError::Model(_) => Failure::input(e.to_string()),
+            _ => Failure::run(e.to_string()),
+        }
+    }
+}
+
+impl From<ConfigError> for Failure {
+    fn from(e: ConfigError) -> Self {
+        Failure::input(e.to_string())
+    }
+}
+
+/// The most cases of a one-parameter sweep drawn as figures.
+const FIGURE_CASES: usize = 24;
+
+/// The configuration named by `args`, parsed once and checked.
 pub fn setup(args: &ConfigArgs) -> Result<CaseSetup, Failure> {
     let (name, text) = read_source(args)?;
+    let setup = CaseSetup::new(&name, &text, &args.sets)?;
     // Fail early, with the located message, on a configuration no case could run.
-    aerostab_io::load(&name, &text, &args.sets)
-        .and_then(|l| l.inputs())
-        .map_err(|e| Failure::input(e.to_string()))?;
-    Ok(CaseSetup::new(&name, &text, &args.sets))
-}
-
-/// Checks that every varied key names a numeric value of the schema, by
-/// loading the configuration with each set to its first value.
-fn check_keys(setup: &CaseSetup, keys: &[String], first: &[f64]) -> Result<(), Failure> {
-    match setup.run(keys, first) {
-        Err(message) if message.starts_with("--set ") && message.contains("key `") => {
-            Err(Failure::input(message))
-        }
-        _ => Ok(()),
-    }
+    setup.loaded().inputs()?;
+    Ok(setup)
 }
 
 fn progress_bar(total: u64) -> ProgressBar {
@@ -96,7 +135,7 @@ pub fn study_figures(
     title: &str,
     parameter_label: &str,
     values: &[f64],
-    outcomes: &[Result<CaseOutcome, String>],
+    outcomes: &[Result<CaseOutcome, CaseError>],
     yaw_band_deg: Option<f64>,
 ) -> Result<(), Failure> {
     let labels: Vec<String> = values
@@ -157,7 +196,8 @@ pub fn sweep(args: &SweepArgs) -> Result<(), Failure> {
         .iter()
         .map(|v| Axis::parse(v).map_err(|e| Failure::input(e.to_string())))
         .collect::<Result<_, _>>()?;
-    let keys: Vec<String> = axes.iter().map(|a| a.key().to_owned()).collect();
+    let names: Vec<String> = axes.iter().map(|a| a.key().to_owned()).collect();
+    let keys = key_paths(&names).map_err(|e| Failure::input(format!("--vary: {e}")))?;
     let plan = Plan::new(
         axes,
         if args.zip {
@@ -168,7 +208,7 @@ pub fn sweep(args: &SweepArgs) -> Result<(), Failure> {
     )
     .map_err(|e| Failure::input(e.to_string()))?;
     if !plan.is_empty() {
-        check_keys(&setup, &keys, &plan.values(0))?;
+        setup.check_keys(&keys, &plan.values(0))?;
     }
     let out = args
         .out
@@ -176,10 +216,9 @@ pub fn sweep(args: &SweepArgs) -> Result<(), Failure> {
         .unwrap_or_else(|| PathBuf::from("out/sweep"));
     std::fs::create_dir_all(&out)
         .map_err(|e| Failure::run(format!("cannot create {}: {e}", out.display())))?;
-    let runner = Runner {
-        setup: setup.clone(),
-        keys: keys.clone(),
-    };
+    // Figures for a one-parameter study of a readable size.
+    let figures = keys.len() == 1 && plan.len() <= FIGURE_CASES;
+    let runner = Runner::new(setup.clone(), keys.clone(), figures);
     let bar = progress_bar(plan.len() as u64);
     let options = StudyOptions {
         out_dir: &out,
@@ -193,15 +232,14 @@ pub fn sweep(args: &SweepArgs) -> Result<(), Failure> {
     })
     .map_err(|e| Failure::run(e.to_string()))?;
     bar.finish_and_clear();
-    // Figures for a one-parameter study of a readable size.
-    if keys.len() == 1 && plan.len() <= 24 && !summary.interrupted {
+    let outcomes = runner.into_outcomes();
+    // A resumed study ran only some cases: the figures need them all.
+    if figures && !summary.interrupted && outcomes.len() == plan.len() {
         let values: Vec<f64> = (0..plan.len()).map(|i| plan.values(i)[0]).collect();
-        let outcomes: Vec<Result<CaseOutcome, String>> =
-            values.iter().map(|v| setup.run(&keys, &[*v])).collect();
         study_figures(
             &out,
-            &format!("sweep of {}", keys[0]),
-            &keys[0],
+            &format!("sweep of {}", names[0]),
+            &names[0],
             &values,
             &outcomes,
             None,
@@ -235,95 +273,22 @@ pub fn sweep(args: &SweepArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// Parses `KEY=MIN:MAX` of `optimize --vary`.
-fn parse_bounds(arg: &str) -> Result<(String, f64, f64), Failure> {
-    let bad = || {
-        Failure::input(format!(
-            "--vary {arg}: expected KEY=MIN:MAX with MIN < MAX, e.g. payload.position_m[0]=-7:-1"
-        ))
-    };
-    let (key, range) = arg.split_once('=').ok_or_else(bad)?;
-    let (lo, hi) = range.split_once(':').ok_or_else(bad)?;
-    let (lo, hi): (f64, f64) = (
-        lo.trim().parse().map_err(|_| bad())?,
-        hi.trim().parse().map_err(|_| bad())?,
-    );
-    if !(lo.is_finite() && hi.is_finite() && lo < hi) || key.trim().is_empty() {
-        return Err(bad());
-    }
-    Ok((key.trim().to_owned(), lo, hi))
-}
-
-/// The result of `optimize`, also used by `reproduce`.
-pub struct OptimizeOutcome {
-    pub keys: Vec<String>,
-    pub x: Vec<f64>,
-    pub value: f64,
-    pub evaluations: usize,
-    pub outcome: Option<CaseOutcome>,
-    /// For each variable, the objective along it through the optimum.
-    pub slices: Vec<Vec<(f64, f64)>>,
-}
-
-pub fn run_optimize(
-    setup: &CaseSetup,
-    bounds: &[(String, f64, f64)],
-    objective: &Objective,
-    scan: usize,
-) -> Result<OptimizeOutcome, Failure> {
-    let keys: Vec<String> = bounds.iter().map(|b| b.0.clone()).collect();
-    let lo_hi: Vec<(f64, f64)> = bounds.iter().map(|b| (b.1, b.2)).collect();
-    check_keys(setup, &keys, &lo_hi.iter().map(|b| b.0).collect::<Vec<_>>())?;
-    let f = |x: &[f64]| match setup.run(&keys, x) {
-        Ok(o) => objective.eval(&o.simulation.metrics),
-        Err(_) => f64::INFINITY,
-    };
-    let optimum = minimize(&f, &lo_hi, scan, 200).map_err(|e| Failure::run(e.to_string()))?;
-    let slices = (0..keys.len())
-        .map(|k| {
-            if keys.len() == 1 {
-                let mut s: Vec<(f64, f64)> = optimum.scan.iter().map(|(x, v)| (x[0], *v)).collect();
-                s.sort_by(|a, b| a.0.total_cmp(&b.0));
-                s
-            } else {
-                let (lo, hi) = lo_hi[k];
-                (0..=20)
-                    .map(|i| {
-                        let mut x = optimum.x.clone();
-                        x[k] = lo + (hi - lo) * i as f64 / 20.0;
-                        (x[k], f(&x))
-                    })
-                    .collect()
-            }
-        })
-        .collect();
-    Ok(OptimizeOutcome {
-        outcome: setup.run(&keys, &optimum.x).ok(),
-        keys,
-        x: optimum.x,
-        value: optimum.value,
-        evaluations: optimum.evaluations,
-        slices,
-    })
-}
-
 pub fn optimize(args: &OptimizeArgs) -> Result<(), Failure> {
     let setup = setup(&args.config)?;
-    let bounds: Vec<(String, f64, f64)> = args
+    let bounds: Vec<Bounds> = args
         .vary
         .iter()
-        .map(|v| parse_bounds(v))
+        .map(|v| Bounds::parse("--vary", v).map_err(|e| Failure::input(e.to_string())))
         .collect::<Result<_, _>>()?;
-    if bounds.is_empty() {
-        return Err(Failure::input(
-            "optimize needs at least one --vary KEY=MIN:MAX",
-        ));
-    }
     let objective = match &args.objective {
-        Some(e) => Objective::parse(e).map_err(Failure::input)?,
+        Some(e) => Objective::parse(e).map_err(|e| Failure::input(e.to_string()))?,
         None => Objective::paper(),
     };
-    let result = run_optimize(&setup, &bounds, &objective, args.scan)?;
+    let result = optimize_keys(&setup, &bounds, &objective, args.scan).map_err(|e| match e {
+        OptimizeError::Config(c) => Failure::from(c),
+        OptimizeError::Search(OptimumError::NowhereFinite { .. }) => Failure::run(e.to_string()),
+        other => Failure::input(other.to_string()),
+    })?;
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir)
             .map_err(|e| Failure::run(format!("cannot create {}: {e}", dir.display())))?;

@@ -2,10 +2,13 @@
 //! simulated, flattened to a row of numbers with fixed column names.
 
 use aerostab::Model;
+use aerostab::dynamics::ModelError;
 use aerostab::metrics::Metrics;
-use aerostab::simulation::{Simulation, simulate_model};
+use aerostab::simulation::{Simulation, SimulationError, simulate_model};
+use thiserror::Error;
 
-use crate::source::load;
+use crate::keys::{KeyPath, KeyPathError};
+use crate::source::{ConfigError, LoadedConfig, load};
 
 /// The columns every case reports after its inputs: every metric, then the
 /// derived quantities a designer sweeps for.
@@ -32,12 +35,27 @@ pub fn columns() -> Vec<String> {
         .collect()
 }
 
-/// A configuration to run cases of.
+/// A configuration to run cases of, parsed once.
 #[derive(Debug, Clone)]
 pub struct CaseSetup {
-    name: String,
-    text: String,
-    sets: Vec<String>,
+    loaded: LoadedConfig,
+    fingerprint: String,
+    origin: String,
+}
+
+/// Why a case did not run to the end.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum CaseError {
+    /// A value the configuration cannot accept, located.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    /// The model cannot be built (no net lift, no restoring moment, …).
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The integration failed.
+    #[error(transparent)]
+    Simulation(#[from] SimulationError),
 }
 
 /// A case run to the end.
@@ -50,38 +68,79 @@ pub struct CaseOutcome {
 }
 
 impl CaseSetup {
-    /// `sets` are the `--set` overrides every case starts from.
-    pub fn new(name: &str, text: &str, sets: &[String]) -> Self {
-        Self {
-            name: name.to_owned(),
-            text: text.to_owned(),
-            sets: sets.to_vec(),
+    /// Parses the configuration `text` (called `name` in messages) with the
+    /// `--set` overrides every case starts from.
+    ///
+    /// # Errors
+    /// The configuration cannot be read (syntax, unknown key, wrong type).
+    pub fn new(name: &str, text: &str, sets: &[String]) -> Result<Self, ConfigError> {
+        let loaded = load(name, text, sets)?;
+        Ok(Self::from_loaded(loaded, text, sets))
+    }
+
+    /// A setup from an already loaded configuration; `text` and `sets` are
+    /// what it was loaded from (they make the fingerprint).
+    pub fn from_loaded(loaded: LoadedConfig, text: &str, sets: &[String]) -> Self {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for byte in text.bytes().chain(sets.join("\n").bytes()) {
+            h ^= u64::from(byte);
+            h = h.wrapping_mul(0x0100_0000_01b3);
         }
+        Self {
+            loaded,
+            fingerprint: format!("{h:016x}"),
+            origin: "--vary".to_owned(),
+        }
+    }
+
+    /// Names the option that gives the case values in messages (`--vary` by default).
+    #[must_use]
+    pub fn with_origin(mut self, origin: &str) -> Self {
+        origin.clone_into(&mut self.origin);
+        self
+    }
+
+    /// The configuration every case starts from.
+    pub fn loaded(&self) -> &LoadedConfig {
+        &self.loaded
     }
 
     /// A short fingerprint of the configuration and its overrides (FNV-1a), so
     /// that a resumed study can check it continues the same one.
     pub fn fingerprint(&self) -> String {
-        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-        for byte in self.text.bytes().chain(self.sets.join("\n").bytes()) {
-            h ^= u64::from(byte);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-        format!("{h:016x}")
+        self.fingerprint.clone()
+    }
+
+    /// Checks that each key names a number of the schema, by setting it to
+    /// its first value (the value itself is judged when a case runs).
+    ///
+    /// # Errors
+    /// The first key that is malformed or names no number, located at the option.
+    pub fn check_keys(&self, keys: &[KeyPath], first: &[f64]) -> Result<(), ConfigError> {
+        let mut trial = self.loaded.clone();
+        trial.set_numbers(&self.origin, keys, first)
+    }
+
+    /// The configuration of the case `keys[i] = values[i]`.
+    ///
+    /// # Errors
+    /// A key that names no number of the schema.
+    pub fn configure(&self, keys: &[KeyPath], values: &[f64]) -> Result<LoadedConfig, ConfigError> {
+        let mut loaded = self.loaded.clone();
+        loaded.set_numbers(&self.origin, keys, values)?;
+        Ok(loaded)
     }
 
     /// Runs the case with `keys[i] = values[i]`.
     ///
     /// # Errors
-    /// The message of whatever fails: a bad value, an impossible design
-    /// (net lift ≤ 0, no trim), an integration failure.
-    pub fn run(&self, keys: &[String], values: &[f64]) -> Result<CaseOutcome, String> {
-        let mut sets = self.sets.clone();
-        sets.extend(keys.iter().zip(values).map(|(k, v)| format!("{k}={v}")));
-        let loaded = load(&self.name, &self.text, &sets).map_err(|e| e.to_string())?;
-        let (aerostat, run) = loaded.inputs().map_err(|e| e.to_string())?;
-        let model = Model::new(&aerostat, run.pitch_rad).map_err(|e| e.to_string())?;
-        let simulation = simulate_model(&model, &run).map_err(|e| e.to_string())?;
+    /// A bad value (located), an impossible design (net lift ≤ 0, no trim),
+    /// an integration failure.
+    pub fn run(&self, keys: &[KeyPath], values: &[f64]) -> Result<CaseOutcome, CaseError> {
+        let loaded = self.configure(keys, values)?;
+        let (aerostat, run) = loaded.inputs()?;
+        let model = Model::new(&aerostat, run.pitch_rad)?;
+        let simulation = simulate_model(&model, &run)?;
         Ok(CaseOutcome {
             payload_m: aerostat.payload.position_m,
             tether_point_m: aerostat.tether.point_m,
@@ -89,6 +148,14 @@ impl CaseSetup {
             simulation,
         })
     }
+}
+
+/// Parses each key of a study.
+///
+/// # Errors
+/// The first malformed key.
+pub fn key_paths<S: AsRef<str>>(keys: &[S]) -> Result<Vec<KeyPath>, KeyPathError> {
+    keys.iter().map(|k| k.as_ref().parse()).collect()
 }
 
 impl CaseOutcome {

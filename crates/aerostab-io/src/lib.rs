@@ -3,10 +3,13 @@
 //! overrides, and atomic output files.
 
 pub mod aero_data;
+pub mod calibration;
 pub mod case;
 pub mod coefficient_toml;
 pub mod identify;
+pub mod keys;
 pub mod objective;
+pub mod optimize;
 pub mod output;
 pub mod preset;
 pub mod record;
@@ -15,8 +18,9 @@ pub mod source;
 pub mod study;
 pub mod synth;
 
+pub use keys::{KeyPath, KeyPathError, Value};
 pub use schema::Config;
-pub use source::{ConfigError, LoadedConfig, Locator, load, number_at, with_values};
+pub use source::{ConfigError, LoadedConfig, Locator, load, with_values};
 
 /// The README's Rust examples, compiled and run as doc tests.
 #[cfg(doctest)]

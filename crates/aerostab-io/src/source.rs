@@ -9,8 +9,11 @@ use aerostab::aerostat::Aerostat;
 use aerostab::layout::{LayoutError, Resolved, resolve};
 use aerostab::simulation::RunSpec;
 use aerostab::trim::TrimError;
+use std::sync::Arc;
+
 use thiserror::Error;
 
+use crate::keys::{KeyPath, Value};
 use crate::schema::{Config, KeyError};
 
 /// Where a problem is: a place in a file, or a `--set` on the command line.
@@ -22,6 +25,12 @@ pub enum Location {
         column: Option<usize>,
     },
     Set {
+        assignment: String,
+    },
+    /// A value given by a command's other option (`--vary`, `--free`,
+    /// `--locus`, …) or by a program, set on the parsed configuration.
+    Override {
+        origin: String,
         assignment: String,
     },
 }
@@ -36,6 +45,7 @@ impl fmt::Display for Location {
             } => write!(f, "{name}:{l}:{c}"),
             Self::File { name, .. } => write!(f, "{name}"),
             Self::Set { assignment } => write!(f, "--set {assignment}"),
+            Self::Override { origin, assignment } => write!(f, "{origin} {assignment}"),
         }
     }
 }
@@ -70,8 +80,18 @@ impl ConfigError {
 #[derive(Debug, Clone)]
 pub struct Locator {
     name: String,
-    text: String,
-    sets: Vec<(String, String)>,
+    text: Arc<str>,
+    sets: Vec<Given>,
+}
+
+/// A value given outside the text: by `--set`, or set later on the parsed
+/// configuration (a study's case, an optimiser's trial).
+#[derive(Debug, Clone)]
+struct Given {
+    key: String,
+    shown: String,
+    /// `None` for `--set`.
+    origin: Option<String>,
 }
 
 /// A parsed configuration with what is needed to point back into its text.
@@ -172,17 +192,24 @@ impl Locator {
 
     /// Where `key` is: the `--set` that gave it, or its line and column in the file.
     pub fn locate(&self, key: &str) -> Location {
-        if let Some((k, v)) = self.sets.iter().rev().find(|(k, _)| {
+        if let Some(given) = self.sets.iter().rev().find(|g| {
+            let k = g.key.as_str();
             key == k
                 || key.starts_with(&format!("{k}."))
                 || key.starts_with(&format!("{k}["))
                 || k.starts_with(&format!("{key}."))
+                || k.starts_with(&format!("{key}["))
         }) {
-            return Location::Set {
-                assignment: format!("{k}={v}"),
+            let assignment = format!("{}={}", given.key, given.shown);
+            return match &given.origin {
+                None => Location::Set { assignment },
+                Some(origin) => Location::Override {
+                    origin: origin.clone(),
+                    assignment,
+                },
             };
         }
-        let span = toml_edit::Document::parse(self.text.as_str())
+        let span = toml_edit::Document::parse(&*self.text)
             .ok()
             .and_then(|doc| span_of(&doc, key));
         let (line, column) = match span {
@@ -210,6 +237,63 @@ impl Locator {
 }
 
 impl LoadedConfig {
+    /// Sets `key` to `value` on the parsed configuration, remembering that
+    /// `origin` (`--vary`, `--free`, …) gave it, so that a later error about
+    /// the value names it there. The value is judged by
+    /// [`LoadedConfig::inputs`], exactly as the same `--set` would be.
+    ///
+    /// # Errors
+    /// A key the schema does not have, an index out of range, a value of the
+    /// wrong type: located at `origin key=value`.
+    pub fn set(&mut self, origin: &str, key: &KeyPath, value: &Value) -> Result<(), ConfigError> {
+        let given = Given {
+            key: key.as_str().to_owned(),
+            shown: value.to_string(),
+            origin: Some(origin.to_owned()),
+        };
+        self.config.set(key, value).map_err(|e| ConfigError::At {
+            location: Location::Override {
+                origin: origin.to_owned(),
+                assignment: format!("{}={}", given.key, given.shown),
+            },
+            key: Some(given.key.clone()),
+            message: e.to_string(),
+        })?;
+        self.locator.sets.push(given);
+        Ok(())
+    }
+
+    /// Sets each `keys[i]` to the number `values[i]`, as [`LoadedConfig::set`].
+    ///
+    /// # Errors
+    /// As [`LoadedConfig::set`], for the first key that cannot be set.
+    pub fn set_numbers(
+        &mut self,
+        origin: &str,
+        keys: &[KeyPath],
+        values: &[f64],
+    ) -> Result<(), ConfigError> {
+        for (key, v) in keys.iter().zip(values) {
+            self.set(origin, key, &Value::Number(*v))?;
+        }
+        Ok(())
+    }
+
+    /// The number at `key` in the configuration (given or defaulted).
+    ///
+    /// # Errors
+    /// A key the schema does not have, located at `origin key`.
+    pub fn number(&self, origin: &str, key: &KeyPath) -> Result<Option<f64>, ConfigError> {
+        self.config.number(key).map_err(|e| ConfigError::At {
+            location: Location::Override {
+                origin: origin.to_owned(),
+                assignment: key.as_str().to_owned(),
+            },
+            key: Some(key.as_str().to_owned()),
+            message: e.to_string(),
+        })
+    }
+
     /// The name used in messages: a path, or `preset paper`.
     pub fn name(&self) -> &str {
         self.locator.name()
@@ -325,12 +409,16 @@ pub fn load(name: &str, text: &str, sets: &[String]) -> Result<LoadedConfig, Con
             key: Some(key.clone()),
             message,
         })?;
-        pairs.push((key, raw));
+        pairs.push(Given {
+            key,
+            shown: raw,
+            origin: None,
+        });
     }
     let merged = doc.to_string();
     let locator = Locator {
         name: name.to_owned(),
-        text: text.to_owned(),
+        text: Arc::from(text),
         sets: pairs,
     };
     let deserializer = toml::Deserializer::parse(&merged).map_err(|e| {
@@ -378,37 +466,29 @@ pub fn load(name: &str, text: &str, sets: &[String]) -> Result<LoadedConfig, Con
 ///
 /// # Errors
 /// TOML syntax, or an assignment that names no place in the document.
-pub fn with_values(text: &str, assignments: &[String]) -> Result<String, String> {
-    let mut doc = toml_edit::DocumentMut::from_str(text).map_err(|e| e.to_string())?;
+pub fn with_values(text: &str, assignments: &[String]) -> Result<String, ConfigError> {
+    let mut doc = toml_edit::DocumentMut::from_str(text).map_err(|e| ConfigError::At {
+        location: Location::File {
+            name: "the configuration".to_owned(),
+            line: None,
+            column: None,
+        },
+        key: None,
+        message: format!("TOML syntax: {}", e.message().trim()),
+    })?;
     for assignment in assignments {
-        let (key, raw) = split_set(assignment).map_err(|e| e.to_string())?;
+        let (key, raw) = split_set(assignment)?;
         let value = toml_edit::Value::from_str(&raw)
             .unwrap_or_else(|_| toml_edit::Value::from(raw.as_str()));
-        set_value(doc.as_table_mut(), &key, value).map_err(|m| format!("{assignment}: {m}"))?;
+        set_value(doc.as_table_mut(), &key, value).map_err(|message| ConfigError::At {
+            location: Location::Set {
+                assignment: assignment.clone(),
+            },
+            key: Some(key.clone()),
+            message,
+        })?;
     }
     Ok(doc.to_string())
-}
-
-/// The number at `key` (dotted, the last part optionally indexed) in the
-/// text, if it is written there.
-pub fn number_at(text: &str, key: &str) -> Option<f64> {
-    let doc = toml_edit::DocumentMut::from_str(text).ok()?;
-    let mut item: &toml_edit::Item = doc.as_item();
-    let parts: Vec<&str> = key.split('.').collect();
-    let (last, tables) = parts.split_last()?;
-    for part in tables {
-        item = item.get(part)?;
-    }
-    let value = match last.split_once('[') {
-        None => item.get(last)?.as_value()?,
-        Some((name, rest)) => {
-            let i: usize = rest.strip_suffix(']')?.parse().ok()?;
-            item.get(name)?.as_array()?.get(i)?
-        }
-    };
-    value
-        .as_float()
-        .or_else(|| value.as_integer().map(|i| i as f64))
 }
 
 /// Sets `key` (dotted, the last part optionally indexed: `position_m[0]`) in

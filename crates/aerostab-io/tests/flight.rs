@@ -93,12 +93,13 @@ fn identify_two(text: &str) -> aerostab_io::identify::Identified {
         "aero.roll_damping.coefficients=[0.0, -3.5e-3]",
     ]);
     let free = [J, CDPHI].map(|k| FreeKey {
-        key: k.to_owned(),
+        key: k.parse().unwrap(),
         lo: f64::NEG_INFINITY,
         hi: f64::INFINITY,
     });
+    let loaded = load("preset paper", preset::PAPER, &start).unwrap();
     let setup = Setup {
-        name: "preset paper",
+        loaded: &loaded,
         text: preset::PAPER,
         sets: &start,
     };
@@ -156,13 +157,14 @@ fn yaw_inertia_scale_and_added_inertia_are_not_separately_identifiable() {
     let text = synth_text_every(&[], 60.0, 1.0, 0.05, 9);
     let record = read_default(&text).unwrap();
     let free = [J, "added_mass.k55"].map(|k| FreeKey {
-        key: k.to_owned(),
+        key: k.parse().unwrap(),
         lo: f64::NEG_INFINITY,
         hi: f64::INFINITY,
     });
     let start = sets(&[]);
+    let loaded = load("preset paper", preset::PAPER, &start).unwrap();
     let setup = Setup {
-        name: "preset paper",
+        loaded: &loaded,
         text: preset::PAPER,
         sets: &start,
     };

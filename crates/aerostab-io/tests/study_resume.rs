@@ -3,13 +3,14 @@
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
-use aerostab_io::case::{CaseSetup, columns};
+use aerostab_io::KeyPath;
+use aerostab_io::case::{CaseSetup, columns, key_paths};
 use aerostab_io::preset;
-use aerostab_io::study::{Axis, CaseRunner, Combine, Plan, StudyOptions, run_study};
+use aerostab_io::study::{Axis, CaseFailure, CaseRunner, Combine, Plan, StudyOptions, run_study};
 
 struct Runner<'a> {
     setup: CaseSetup,
-    keys: Vec<String>,
+    keys: Vec<KeyPath>,
     /// Raised after `stop_after` cases, as a kill would stop the process.
     cancel: Option<(&'a AtomicBool, usize)>,
     calls: AtomicUsize,
@@ -19,14 +20,14 @@ impl CaseRunner for Runner<'_> {
     fn columns(&self) -> Vec<String> {
         columns()
     }
-    fn run(&self, _index: usize, inputs: &[f64]) -> Result<Vec<Option<f64>>, String> {
+    fn run(&self, _index: usize, inputs: &[f64]) -> Result<Vec<Option<f64>>, CaseFailure> {
         let n = self.calls.fetch_add(1, Ordering::SeqCst) + 1;
         if let Some((flag, k)) = self.cancel
             && n >= k
         {
             flag.store(true, Ordering::SeqCst);
         }
-        self.setup.run(&self.keys, inputs).map(|o| o.row())
+        Ok(self.setup.run(&self.keys, inputs)?.row())
     }
 }
 
@@ -49,8 +50,9 @@ fn killed_and_resumed_study_is_byte_identical() {
         "preset paper",
         preset::PAPER,
         &["run.duration_s=3".into(), "run.output_interval_s=1".into()],
-    );
-    let keys = vec!["payload.mass_kg".to_owned(), "run.beta0_deg".to_owned()];
+    )
+    .unwrap();
+    let keys = key_paths(&["payload.mass_kg", "run.beta0_deg"]).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let (whole, parts) = (dir.path().join("whole"), dir.path().join("parts"));
     let runner = |cancel| Runner {

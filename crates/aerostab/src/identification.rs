@@ -16,6 +16,8 @@ use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
 use thiserror::Error;
 
+use crate::validation::{MeasuredFlight, Validation};
+
 /// A free parameter: its start value and bounds (either may be infinite).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Parameter {
@@ -60,6 +62,28 @@ pub enum IdentificationError {
     StartFails { message: String },
     #[error("{residuals} residuals cannot determine {parameters} parameters")]
     TooFewResiduals { residuals: usize, parameters: usize },
+    /// The residual does not change with the parameter at the estimate: no
+    /// data can determine it (its standard error would be infinite).
+    #[error("parameter {index} has no effect on the residual")]
+    NoEffect { index: usize },
+}
+
+/// The residual of a validation against its record: simulated − measured
+/// yaw, then roll (deg), at the samples that have a measurement.
+pub fn attitude_residual(validation: &Validation, flight: &MeasuredFlight) -> Vec<f64> {
+    let yaw = flight
+        .yaw_rad
+        .iter()
+        .zip(&validation.yaw_deg)
+        .filter(|(m, _)| m.is_finite())
+        .map(|(m, s)| s - m.to_degrees());
+    let roll = flight
+        .roll_rad
+        .iter()
+        .zip(&validation.roll_deg)
+        .filter(|(m, _)| m.is_finite())
+        .map(|(m, s)| s - m.to_degrees());
+    yaw.chain(roll).collect()
 }
 
 /// The estimates and their uncertainty.
@@ -253,6 +277,9 @@ pub fn least_squares(
     let u = problem.params();
     problem.set_params(&u);
     let jac = problem.jacobian().unwrap_or_else(|| DMatrix::zeros(m, n));
+    if let Some(index) = (0..n).find(|&j| jac.column(j).iter().all(|&x| x == 0.0)) {
+        return Err(IdentificationError::NoEffect { index });
+    }
     let inner = problem.inner.into_inner();
     let values = inner.physical(&u);
     let ssr_end = inner.r.norm_squared();

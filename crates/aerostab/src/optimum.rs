@@ -22,7 +22,18 @@ pub enum OptimumError {
     BadBounds { index: usize, lo: f64, hi: f64 },
     #[error("the objective is not finite anywhere on the {points}-point scan of the bounds")]
     NowhereFinite { points: usize },
+    #[error(
+        "a scan of {per_axis} points per variable over {variables} variable(s) is not allowed: \
+         it takes {MIN_SCAN_PER_AXIS} or more points per variable and at most {MAX_SCAN_POINTS} points in all"
+    )]
+    Scan { per_axis: usize, variables: usize },
 }
+
+/// The fewest scan points per variable: the ends and the middle.
+pub const MIN_SCAN_PER_AXIS: usize = 3;
+/// The most points a scan may evaluate (one simulation each): about a minute
+/// of single-thread work on the preset, far more than a search needs.
+pub const MAX_SCAN_POINTS: usize = 100_000;
 
 /// The result of a search.
 #[derive(Debug, Clone, PartialEq)]
@@ -134,7 +145,16 @@ pub fn minimize(
             return Err(OptimumError::BadBounds { index, lo, hi });
         }
     }
-    let per_axis = scan_per_axis.max(3);
+    let total = u32::try_from(bounds.len())
+        .ok()
+        .and_then(|n| scan_per_axis.checked_pow(n));
+    if scan_per_axis < MIN_SCAN_PER_AXIS || total.is_none_or(|t| t > MAX_SCAN_POINTS) {
+        return Err(OptimumError::Scan {
+            per_axis: scan_per_axis,
+            variables: bounds.len(),
+        });
+    }
+    let per_axis = scan_per_axis;
     let scan: Vec<(Vec<f64>, f64)> = scan_points(bounds, per_axis)
         .into_iter()
         .map(|x| {

@@ -569,6 +569,64 @@ pub fn nonlinear_check(
     Ok(out)
 }
 
+/// The plain small step from rest, away from the equilibrium: its yaw and
+/// roll mix the modes, so it is what a flight test would see, beside the
+/// single-mode checks of [`nonlinear_check`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StepCheck {
+    pub beta_step_deg: f64,
+    pub roll_step_deg: f64,
+    pub duration_s: f64,
+    pub yaw: MeasuredOscillation,
+    pub roll: MeasuredOscillation,
+}
+
+/// The step β_eq + 1°, φ_eq + 0.5° from rest, 120 s sampled every 0.01 s
+/// (about 100 samples per period of the fastest mode of the preset), each
+/// angle's deviation from the equilibrium measured with [`measure_oscillation`].
+///
+/// # Errors
+/// [`StabilityError::Nonlinear`] when the integration fails.
+pub fn step_check(
+    model: &Model,
+    base: &crate::simulation::RunSpec,
+    an: &Analysis,
+) -> Result<StepCheck, StabilityError> {
+    const BETA_STEP_DEG: f64 = 1.0;
+    const ROLL_STEP_DEG: f64 = 0.5;
+    const DURATION_S: f64 = 120.0;
+    let e = &an.equilibrium;
+    let mut run = base.clone();
+    run.beta0_rad = (e.beta_deg + BETA_STEP_DEG).to_radians();
+    run.phi0_rad = (e.roll_deg + ROLL_STEP_DEG).to_radians();
+    run.yaw_rate0_rad_s = 0.0;
+    run.roll_rate0_rad_s = 0.0;
+    run.duration_s = DURATION_S;
+    run.output_interval_s = 0.01;
+    let sim =
+        crate::simulation::simulate_model(model, &run).map_err(|e| StabilityError::Nonlinear {
+            message: e.to_string(),
+        })?;
+    let t: Vec<f64> = sim.samples.iter().map(|s| s.t_s).collect();
+    let yaw: Vec<f64> = sim
+        .samples
+        .iter()
+        .map(|s| s.beta_deg - e.beta_deg)
+        .collect();
+    let roll: Vec<f64> = sim
+        .samples
+        .iter()
+        .map(|s| s.roll_deg - e.roll_deg)
+        .collect();
+    Ok(StepCheck {
+        beta_step_deg: BETA_STEP_DEG,
+        roll_step_deg: ROLL_STEP_DEG,
+        duration_s: DURATION_S,
+        yaw: measure_oscillation(&t, &yaw),
+        roll: measure_oscillation(&t, &roll),
+    })
+}
+
 #[cfg(test)]
 #[path = "stability_tests.rs"]
 mod tests;

@@ -21,6 +21,92 @@ pub const TABLE_8: [(f64, f64, f64, f64); 7] = [
     (-7.0, 10.39, 2.77, 9.39),
 ];
 
+/// The paper's payload stations R_GLx (m), Table 8 and Figures 9–10.
+pub const PAYLOAD_STATIONS_M: [f64; 7] = [-1.0, -2.0, -3.0, -4.0, -5.0, -6.0, -7.0];
+/// The wind directions of the direction study (deg), Figure 11.
+pub const DIRECTIONS_DEG: [f64; 5] = [10.0, 20.0, 30.0, 40.0, 50.0];
+/// The wind speeds of the speed study (m/s), Figure 12, at φ_w = 40°.
+pub const SPEEDS_M_S: [f64; 7] = [5.0, 7.5, 10.0, 12.5, 15.0, 17.5, 20.0];
+/// The wind direction of the speed study (deg).
+pub const SPEED_STUDY_BETA0_DEG: f64 = 40.0;
+/// The baseline's initial relative yaw (deg), Figure 7.
+pub const BASELINE_BETA0_DEG: f64 = 45.0;
+/// The settling band as a fraction of the initial yaw (MODEL.md §7): the
+/// payload study's "small overshoot" is below it, 0.05 × 45° = 2.25°.
+pub const SETTLING_FRACTION: f64 = 0.05;
+/// Table 8's yaw peak times the payload study reports (s): 49.5 s at −1 m,
+/// about 35 s at −2 … −7 m (Section 3.4).
+pub const PAYLOAD_PEAK_TIMES_S: (f64, f64) = (49.5, 35.0);
+
+/// Which of the paper's one-parameter studies a [`StudyDesign`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PaperStudy {
+    Payload,
+    Direction,
+    Speed,
+}
+
+/// One of the paper's studies: which configuration key it varies over which
+/// values, from which starting yaw, and how its figures are drawn.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StudyDesign {
+    pub study: PaperStudy,
+    pub name: &'static str,
+    /// A short name for files and folders.
+    pub slug: &'static str,
+    pub key: &'static str,
+    /// The parameter as the paper writes it, with its unit.
+    pub label: &'static str,
+    pub values: Vec<f64>,
+    /// The initial relative yaw when it differs from the configuration's.
+    pub beta0_deg: Option<f64>,
+    /// The band drawn on the yaw figure, deg.
+    pub figure_band_deg: Option<f64>,
+}
+
+/// The paper's payload, wind-direction and wind-speed studies (Sections 3.4–3.5).
+pub fn paper_studies() -> [StudyDesign; 3] {
+    [
+        StudyDesign {
+            study: PaperStudy::Payload,
+            name: "payload study (β0 = 45°, 10 m/s)",
+            slug: "payload",
+            key: "payload.position_m[0]",
+            label: "R_GLx (m)",
+            values: PAYLOAD_STATIONS_M.to_vec(),
+            beta0_deg: None,
+            figure_band_deg: Some(yaw_band_deg()),
+        },
+        StudyDesign {
+            study: PaperStudy::Direction,
+            name: "wind-direction study (10 m/s)",
+            slug: "direction",
+            key: "run.beta0_deg",
+            label: "φ_w (deg)",
+            values: DIRECTIONS_DEG.to_vec(),
+            beta0_deg: None,
+            figure_band_deg: None,
+        },
+        StudyDesign {
+            study: PaperStudy::Speed,
+            name: "wind-speed study (φ_w = 40°)",
+            slug: "speed",
+            key: "run.wind_speed_m_s",
+            label: "v_w (m/s)",
+            values: SPEEDS_M_S.to_vec(),
+            beta0_deg: Some(SPEED_STUDY_BETA0_DEG),
+            // 5 % of 40°.
+            figure_band_deg: Some(SETTLING_FRACTION * SPEED_STUDY_BETA0_DEG),
+        },
+    ]
+}
+
+/// The yaw band of the baseline and payload studies, deg.
+pub fn yaw_band_deg() -> f64 {
+    SETTLING_FRACTION * BASELINE_BETA0_DEG
+}
+
 /// One statement of the paper, judged.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Verdict {

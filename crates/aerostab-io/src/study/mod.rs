@@ -37,7 +37,7 @@ pub use manifest::{MANIFEST_FORMAT, Manifest, ManifestAxis, read_manifest};
 pub use plan::{Combine, Plan};
 pub use run::{Progress, StudyOptions, StudySummary, run_study};
 pub use sink::{CaseStatus, CsvTable, Row, read_csv_rows, read_study};
-pub use spec::{Axis, parse_values};
+pub use spec::{Axis, Bounds, parse_values};
 
 /// Cases run in parallel between two appends to the files. A constant, so the
 /// files do not depend on the thread count.
@@ -62,17 +62,25 @@ pub trait CaseRunner: Sync {
     /// quantity), fixed for the study.
     fn columns(&self) -> Vec<String>;
     /// One case: the values of the varied keys, in axis order. Ok(values, one
-    /// per column, None = absent) or Err(message). A panic is caught and
-    /// recorded as the failure `panicked: <message>`.
-    fn run(&self, index: usize, inputs: &[f64]) -> Result<Vec<Option<f64>>, String>;
+    /// per column, None = absent) or Err(why), recorded by its `Display`. A
+    /// panic is caught and recorded as the failure `panicked: <message>`.
+    fn run(&self, index: usize, inputs: &[f64]) -> Result<Vec<Option<f64>>, CaseFailure>;
 }
+
+/// Why a case failed: any error, recorded in the row by its message.
+pub type CaseFailure = Box<dyn std::error::Error + Send + Sync>;
 
 /// Everything that can go wrong in a study.
 #[derive(Debug, thiserror::Error)]
 pub enum StudyError {
-    /// A `--vary` argument (or axis) is malformed; says what is allowed.
-    #[error("invalid --vary `{arg}`: {msg}")]
-    Vary { arg: String, msg: String },
+    /// A `--vary` (or `--locus`, `--boundary`, `--bounds`) argument is
+    /// malformed; says what is allowed.
+    #[error("invalid {flag} `{arg}`: {msg}")]
+    Vary {
+        flag: String,
+        arg: String,
+        msg: String,
+    },
     /// The axes do not make a study (none, duplicates, zip lengths, size).
     #[error("invalid study: {0}")]
     Plan(String),

@@ -123,7 +123,7 @@ fn run_case(
             "runner returned {} values for {n_values} columns",
             values.len()
         )),
-        Ok(Err(msg)) => Err(msg),
+        Ok(Err(why)) => Err(why.to_string()),
         Err(payload) => Err(format!("panicked: {}", panic_message(payload.as_ref()))),
     };
     (inputs, outcome)

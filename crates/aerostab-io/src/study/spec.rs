@@ -17,7 +17,13 @@ impl Axis {
     /// Parses one `--vary` argument `KEY=SPEC`, e.g. `tether.length_m=100:500:50`,
     /// `payload.position_m[0]=-1,-2,-3` or `wind.speed_mps=linspace(2,20,10)`.
     pub fn parse(arg: &str) -> Result<Axis, StudyError> {
+        Self::parse_as("--vary", arg)
+    }
+
+    /// As [`Axis::parse`], for the option `flag` (`--locus`, …) in messages.
+    pub fn parse_as(flag: &str, arg: &str) -> Result<Axis, StudyError> {
         let err = |msg: String| StudyError::Vary {
+            flag: flag.to_owned(),
             arg: arg.to_string(),
             msg,
         };
@@ -44,6 +50,7 @@ impl Axis {
             .collect::<Vec<_>>()
             .join(",");
         let err = |msg: String| StudyError::Vary {
+            flag: "--vary".to_owned(),
             arg: format!("{key}={spec}"),
             msg,
         };
@@ -87,6 +94,52 @@ impl Axis {
     /// Always false: an axis has at least one value.
     pub fn is_empty(&self) -> bool {
         self.values.is_empty()
+    }
+}
+
+/// A configuration key and the closed interval it may take: `KEY=MIN:MAX`,
+/// with finite MIN < MAX (`optimize --vary`, `identify --bounds`,
+/// `stability --boundary`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bounds {
+    pub key: String,
+    pub lo: f64,
+    pub hi: f64,
+}
+
+impl Bounds {
+    /// Parses `KEY=MIN:MAX` given to the option `flag`.
+    ///
+    /// # Errors
+    /// No `=` or `:`, a malformed key, a bound that is not a finite number,
+    /// MIN ≥ MAX: each says what is allowed.
+    pub fn parse(flag: &str, arg: &str) -> Result<Bounds, StudyError> {
+        let err = |msg: String| StudyError::Vary {
+            flag: flag.to_owned(),
+            arg: arg.to_string(),
+            msg,
+        };
+        const FORM: &str = "expected KEY=MIN:MAX with finite numbers MIN < MAX, e.g. `payload.position_m[0]=-7:-1`";
+        let (key, range) = arg.split_once('=').ok_or_else(|| err(FORM.to_owned()))?;
+        let key = key.trim();
+        check_key(key).map_err(err)?;
+        let (lo, hi) = range.split_once(':').ok_or_else(|| err(FORM.to_owned()))?;
+        let bound = |text: &str, what: &str| match text.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            _ => Err(err(format!(
+                "{what} `{}` is not a finite number; {FORM}",
+                text.trim()
+            ))),
+        };
+        let (lo, hi) = (bound(lo, "MIN")?, bound(hi, "MAX")?);
+        if lo >= hi {
+            return Err(err(format!("MIN {lo} is not below MAX {hi}; {FORM}")));
+        }
+        Ok(Bounds {
+            key: key.to_owned(),
+            lo,
+            hi,
+        })
     }
 }
 

@@ -10,7 +10,9 @@ use std::path::Path;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Duration;
 
-use super::{CaseRunner, Combine, Plan, Progress, StudyError, StudyOptions, StudySummary};
+use super::{
+    CaseFailure, CaseRunner, Combine, Plan, Progress, StudyError, StudyOptions, StudySummary,
+};
 
 /// f(x, y) = x² + y, plus `sqrt_y` (absent when y < 0) and `inv_x` (= 1/x,
 /// infinite at x = 0). Fails with an error when x = 3 and y = 20, panics
@@ -44,7 +46,7 @@ impl CaseRunner for Toy<'_> {
         vec!["f".into(), "sqrt_y".into(), "inv_x".into()]
     }
 
-    fn run(&self, index: usize, inputs: &[f64]) -> Result<Vec<Option<f64>>, String> {
+    fn run(&self, index: usize, inputs: &[f64]) -> Result<Vec<Option<f64>>, CaseFailure> {
         let calls = self.calls.fetch_add(1, Ordering::SeqCst) + 1;
         if let Some((_, flag)) = self.cancel_after.filter(|&(k, _)| calls >= k) {
             flag.store(true, Ordering::SeqCst);
@@ -56,7 +58,7 @@ impl CaseRunner for Toy<'_> {
         }
         let (x, y) = (inputs[0], inputs[1]);
         if x == 3.0 && y == 20.0 {
-            return Err("x is 3 and y is 20".to_string());
+            return Err("x is 3 and y is 20".into());
         }
         if x == 4.0 && y == 30.0 {
             panic!("boom at case {index}");

@@ -6,7 +6,8 @@ use std::sync::Mutex;
 use std::sync::atomic::AtomicBool;
 
 use crate::study::{
-    CSV_FILE, Combine, MANIFEST_FILE, PARQUET_FILE, Plan, Progress, StudyError, run_study,
+    CSV_FILE, CaseFailure, Combine, MANIFEST_FILE, PARQUET_FILE, Plan, Progress, StudyError,
+    run_study,
 };
 
 use super::{Toy, big_plan, opts, plan, read, run, small_plan};
@@ -260,7 +261,7 @@ fn manifest_mismatch_names_the_difference() {
         fn columns(&self) -> Vec<String> {
             vec!["f".into()]
         }
-        fn run(&self, _: usize, _: &[f64]) -> Result<Vec<Option<f64>>, String> {
+        fn run(&self, _: usize, _: &[f64]) -> Result<Vec<Option<f64>>, CaseFailure> {
             Ok(vec![None])
         }
     }

@@ -3,7 +3,8 @@
 use std::sync::Mutex;
 
 use crate::study::{
-    CSV_FILE, CaseRunner, CaseStatus, PARQUET_FILE, Progress, StudyError, read_study, run_study,
+    CSV_FILE, CaseFailure, CaseRunner, CaseStatus, PARQUET_FILE, Progress, StudyError, read_study,
+    run_study,
 };
 
 use super::{Toy, big_plan, opts, plan, read, run, small_plan};
@@ -69,7 +70,7 @@ impl CaseRunner for Odd {
     fn columns(&self) -> Vec<String> {
         vec!["a".into(), "b".into()]
     }
-    fn run(&self, index: usize, _: &[f64]) -> Result<Vec<Option<f64>>, String> {
+    fn run(&self, index: usize, _: &[f64]) -> Result<Vec<Option<f64>>, CaseFailure> {
         match index {
             0 => Ok(vec![Some(1.0)]),
             1 => Err("line one\nline two, \"quoted\"\r\nthree".into()),
@@ -104,7 +105,7 @@ impl CaseRunner for Named {
     fn columns(&self) -> Vec<String> {
         self.0.iter().map(|s| s.to_string()).collect()
     }
-    fn run(&self, _: usize, _: &[f64]) -> Result<Vec<Option<f64>>, String> {
+    fn run(&self, _: usize, _: &[f64]) -> Result<Vec<Option<f64>>, CaseFailure> {
         Ok(vec![None; self.0.len()])
     }
 }
