@@ -121,7 +121,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<(), Failure> {
     if let Some(n) = args.threads {
         // The global pool serves the direct runs; the study engine makes its own.
         let _ = rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
+            .num_threads(aerostab_io::study::worker_threads(Some(n)))
             .build_global();
     }
     let setup = CaseSetup::new("preset paper", preset::PAPER, &[])?.with_origin("reproduce");

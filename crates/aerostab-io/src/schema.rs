@@ -11,7 +11,7 @@ use aerostab::aerostat::{
 use aerostab::atmosphere::AltitudeKind;
 use aerostab::coefficients::{Coefficient, Interpolation, RangePolicy, VariableUnit};
 use aerostab::gas::{GasSpec, LiftingGas};
-use aerostab::hull::{Hull, HullProfile};
+use aerostab::hull::{Hull, HullError, HullProfile};
 use aerostab::integrator::Method;
 use aerostab::layout::{Layout, MassSpec, TrimLayout};
 use aerostab::mass_properties::PointMass;
@@ -555,7 +555,31 @@ impl HullConfig {
             }
         };
         result.map_err(|e| KeyError {
-            key: "hull.profile".into(),
+            key: match &e {
+                HullError::VolumeUnreachable { .. } => "envelope.volume_m3",
+                HullError::InvalidSize { quantity, .. } if quantity.contains("diameter") => {
+                    "envelope.max_diameter_m"
+                }
+                HullError::InvalidSize { quantity, .. } if quantity.contains("length") => {
+                    "envelope.length_m"
+                }
+                HullError::InvalidSize { quantity, .. } if quantity.contains("volume") => {
+                    "envelope.volume_m3"
+                }
+                HullError::InvalidGertlerParameter { name, .. } => match *name {
+                    "m" => "hull.m",
+                    "r0" => "hull.r0",
+                    "r1" => "hull.r1",
+                    _ => "hull.cp",
+                },
+                HullError::TableLengthMismatch { .. }
+                | HullError::TooFewStations { .. }
+                | HullError::InvalidStation { .. }
+                | HullError::NonMonotonicStations { .. }
+                | HullError::ZeroVolume => "hull.r_m",
+                _ => "hull.profile",
+            }
+            .into(),
             message: e.to_string(),
         })
     }
@@ -579,6 +603,31 @@ impl Config {
             if value <= 0.0 {
                 return Err(invalid(key, value, "must be greater than 0"));
             }
+        }
+        let v = &self.envelope;
+        if v.max_diameter_m >= v.length_m {
+            return Err(KeyError {
+                key: "envelope.max_diameter_m".into(),
+                message: format!(
+                    "{} m is not allowed: it must be less than envelope.length_m = {} m \
+                     (the hull is a prolate body of revolution; the added-mass and \
+                     aerodynamic models assume length > diameter)",
+                    v.max_diameter_m, v.length_m
+                ),
+            });
+        }
+        // A body of revolution of this length and maximum diameter holds at
+        // most the circumscribing cylinder.
+        let cylinder_m3 = std::f64::consts::PI / 4.0 * v.max_diameter_m.powi(2) * v.length_m;
+        if v.volume_m3 > cylinder_m3 {
+            return Err(KeyError {
+                key: "envelope.volume_m3".into(),
+                message: format!(
+                    "{:.6e} m³ is not allowed: a hull of length {} m and maximum diameter {} m \
+                     holds at most its circumscribing cylinder, π D² L / 4 = {cylinder_m3:.1} m³",
+                    v.volume_m3, v.length_m, v.max_diameter_m
+                ),
+            });
         }
         let hull = self
             .hull
@@ -868,6 +917,8 @@ impl Config {
                 ..MetricSettings::default()
             },
         };
+        // The ranges of the run as a whole (tolerances, spans, output size).
+        run.validate()?;
         Ok((aerostat, run))
     }
 }

@@ -6,6 +6,8 @@ use std::fmt;
 use std::str::FromStr;
 
 use aerostab::aerostat::Aerostat;
+use aerostab::atmosphere::AtmosphereError;
+use aerostab::gas::GasError;
 use aerostab::layout::{LayoutError, Resolved, resolve};
 use aerostab::simulation::RunSpec;
 use aerostab::trim::TrimError;
@@ -338,12 +340,32 @@ impl LoadedConfig {
             }
             let key = match &e {
                 LayoutError::Invalid(v) => v.key.clone(),
+                LayoutError::Atmosphere(a) => atmosphere_key(a).into(),
+                LayoutError::Gas(g) => gas_key(g).into(),
                 LayoutError::Trim(_) | LayoutError::NeedsHull { step: "trim" } => "trim".into(),
                 _ => "inertia".into(),
             };
             self.locator.error(&key, e.to_string())
         })?;
         Ok((resolved, run))
+    }
+}
+
+/// The key whose value an atmosphere error is about.
+pub fn atmosphere_key(e: &AtmosphereError) -> &'static str {
+    match e {
+        AtmosphereError::NonPositiveTemperature { .. } => "environment.temperature_offset_k",
+        _ => "environment.altitude_m",
+    }
+}
+
+/// The key whose value a lifting-gas error is about.
+pub fn gas_key(e: &GasError) -> &'static str {
+    match e {
+        GasError::PurityOutOfRange { .. } => "gas.purity",
+        GasError::NonPositivePressure { .. } => "gas.superpressure_pa",
+        GasError::NonPositiveTemperature { .. } => "gas.superheat_k",
+        _ => "gas",
     }
 }
 

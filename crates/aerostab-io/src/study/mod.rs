@@ -35,7 +35,7 @@ use std::path::PathBuf;
 
 pub use manifest::{MANIFEST_FORMAT, Manifest, ManifestAxis, read_manifest};
 pub use plan::{Combine, Plan};
-pub use run::{Progress, StudyOptions, StudySummary, run_study};
+pub use run::{Progress, StudyOptions, StudySummary, run_study, worker_threads};
 pub use sink::{CaseStatus, CsvTable, Row, read_csv_rows, read_study};
 pub use spec::{Axis, Bounds, parse_values};
 

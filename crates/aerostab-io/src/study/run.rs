@@ -18,7 +18,9 @@ use super::{
 pub struct StudyOptions<'a> {
     /// The output folder (created when missing).
     pub out_dir: &'a Path,
-    /// Worker threads; `None` (or `Some(0)`) uses all cores.
+    /// Worker threads; `None` (or `Some(0)`) uses all cores. More threads
+    /// than the machine has cores are capped at its core count: they would
+    /// only compete for the same cores (the outputs do not depend on it).
     pub threads: Option<usize>,
     /// Continue a partial study in `out_dir` (or start one when there is none).
     pub resume: bool,
@@ -106,6 +108,16 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
         s.clone()
     } else {
         "non-text panic payload".to_string()
+    }
+}
+
+/// The pool size for a requested thread count: all cores for `None` or 0,
+/// never more than the cores there are.
+pub fn worker_threads(requested: Option<usize>) -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get);
+    match requested {
+        None | Some(0) => cores,
+        Some(n) => n.min(cores),
     }
 }
 
@@ -213,7 +225,7 @@ pub fn run_study(
         State::Empty | State::Partial => {}
     }
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(opts.threads.unwrap_or(0))
+        .num_threads(worker_threads(opts.threads))
         .thread_name(|i| format!("study-{i}"))
         .build()
         .map_err(|e| StudyError::Pool(e.to_string()))?;
