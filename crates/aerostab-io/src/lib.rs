@@ -6,6 +6,7 @@ pub mod aero_data;
 pub mod calibration;
 pub mod case;
 pub mod coefficient_toml;
+pub mod convert;
 pub mod identify;
 pub mod keys;
 pub mod objective;
@@ -18,6 +19,7 @@ pub mod source;
 pub mod study;
 pub mod synth;
 
+pub use convert::KeyError;
 pub use keys::{KeyPath, KeyPathError, Value};
 pub use schema::Config;
 pub use source::{ConfigError, LoadedConfig, Locator, load, with_values};

@@ -15,8 +15,9 @@ use std::sync::Arc;
 
 use thiserror::Error;
 
+use crate::convert::KeyError;
 use crate::keys::{KeyPath, Value};
-use crate::schema::{Config, KeyError};
+use crate::schema::Config;
 
 /// Where a problem is: a place in a file, or a `--set` on the command line.
 #[derive(Debug, Clone, PartialEq, Eq)]
