@@ -5,7 +5,9 @@
 use std::path::Path;
 
 use aerostab::coefficients::{Coefficient, VariableUnit};
-use aerostab::fitting::{self, Comparison, Fit, FitOptions, NEAR_ZERO_FRACTION, Order};
+use aerostab::fitting::{
+    self, Comparison, Fit, FitOptions, MAX_COMPARE_POINTS, NEAR_ZERO_FRACTION, Order,
+};
 use aerostab_io::aero_data::{self, AeroData, CaseMap, CsvColumns, FoamCase, FoamSelection};
 use aerostab_io::coefficient_toml::{AERO_KEYS, polynomial_snippet, read_reference};
 use aerostab_io::output::write_atomic;
@@ -332,7 +334,17 @@ fn write_fit_outputs(
 }
 
 /// `aerostab fit compare A B`.
+///
+/// `--points` takes 2 ..= [`MAX_COMPARE_POINTS`] (100 000): a comparison drawn
+/// on a figure or tabulated needs no more, and a grid of 10⁹ points would ask
+/// for tens of GB and abort instead of answering.
 pub fn compare(args: &CompareArgs) -> Result<(), Failure> {
+    if !(2..=MAX_COMPARE_POINTS).contains(&args.points) {
+        return Err(Failure::input(format!(
+            "--points {}: expected 2 to {MAX_COMPARE_POINTS} grid points (a curve comparison drawn on a figure or tabulated needs no more)",
+            args.points
+        )));
+    }
     let read = |r: &str| read_reference(r).map_err(|e| Failure::input(e.to_string()));
     let (key_a, a) = read(&args.a)?;
     let (key_b, b) = read(&args.b)?;

@@ -208,3 +208,99 @@ fn bad_input_names_what_is_wrong() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("moment.dat:11:"), "{err}");
 }
+
+/// Eleven points of a line near 1e307 (finite, as a CSV reader sees them).
+fn huge_csv(dir: &Path) -> PathBuf {
+    let path = dir.join("huge.csv");
+    let rows: String = (0..11)
+        .map(|i| {
+            let x = -50.0 + 10.0 * f64::from(i);
+            let y = 1e307 * (1.0 + 0.01 * x + 0.001 * f64::from(i % 3));
+            format!("{x},{y:e}\n")
+        })
+        .collect();
+    std::fs::write(&path, format!("beta_deg,cn\n{rows}")).unwrap();
+    path
+}
+
+#[test]
+fn a_fit_whose_numbers_overflow_fails_and_writes_no_snippet() {
+    // |y| ≈ 1e307: the residuals' squares pass f64's 1.8e308, so the
+    // standard errors would be inf and R² NaN. The run is bad input (exit 2),
+    // names what is not finite, and prints, writes or suggests no snippet.
+    let dir = tempfile::tempdir().unwrap();
+    let csv = huge_csv(dir.path());
+    let out_dir = dir.path().join("out");
+    for json in [false, true] {
+        let mut args = vec![
+            "fit",
+            csv.to_str().unwrap(),
+            "--x",
+            "beta_deg",
+            "--y",
+            "cn",
+            "--out",
+            out_dir.to_str().unwrap(),
+        ];
+        if json {
+            args.push("--json");
+        }
+        let out = aerostab(&args);
+        assert_eq!(out.status.code(), Some(2), "--json {json}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains("fit cannot be trusted")
+                && err.contains("the residual variance σ² is inf, not a finite number"),
+            "{err}"
+        );
+        assert!(
+            out.stdout.is_empty(),
+            "{}",
+            String::from_utf8_lossy(&out.stdout)
+        );
+        assert!(!out_dir.join("fit.toml").exists());
+    }
+    // A constant y has no R² (SS_tot = 0): refused, and said so.
+    let flat = dir.path().join("flat.csv");
+    std::fs::write(&flat, "beta_deg,cn\n-10,0\n0,0\n10,0\n20,0\n").unwrap();
+    let out = aerostab(&[
+        "fit",
+        flat.to_str().unwrap(),
+        "--x",
+        "beta_deg",
+        "--y",
+        "cn",
+        "--order",
+        "1",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("every y is 0: R² is undefined"), "{err}");
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn compare_points_are_bounded_and_the_error_names_the_flag() {
+    // 10⁹ points used to abort on a failed allocation (tens of GB); the
+    // grid is now 2 ..= 100 000 points, checked before anything is read.
+    let preset = "preset:paper:aero.yaw_moment";
+    for points in ["1000000000", "100001", "1"] {
+        let out = aerostab(&["fit", "compare", preset, preset, "--points", points]);
+        assert_eq!(out.status.code(), Some(2), "--points {points}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains(&format!(
+                "--points {points}: expected 2 to 100000 grid points"
+            )),
+            "{err}"
+        );
+        assert!(out.stdout.is_empty());
+    }
+    let out = aerostab(&["fit", "compare", preset, preset, "--points", "100000"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("100000 points"));
+}
