@@ -12,7 +12,7 @@ pub const NEAR_ZERO_FRACTION: f64 = 0.05;
 /// figure (a thousand pixels wide) or tabulated, and 100 000 points resolve
 /// any smooth coefficient curve far below either; each point costs about
 /// 64 bytes, so the limit keeps a run within ~6 MB of memory (and its JSON
-/// within ~30 MB), where 10⁹ points would ask for 64 GB and abort.
+/// output within ~20 MB), where 10⁹ points would ask for 64 GB and abort.
 pub const MAX_COMPARE_POINTS: usize = 100_000;
 
 /// One grid point of a [`Comparison`].
