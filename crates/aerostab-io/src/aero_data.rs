@@ -72,6 +72,60 @@ fn data_error(path: &Path, message: impl Into<String>) -> AeroDataError {
     }
 }
 
+/// Column names and cell texts are shortened to this many characters in messages.
+const EXCERPT_CHARS: usize = 40;
+
+/// At most this many column names are listed in a message.
+const LISTED_COLUMNS: usize = 20;
+
+/// `text` shortened to [`EXCERPT_CHARS`] characters, for messages.
+fn excerpt(text: &str) -> String {
+    match text.char_indices().nth(EXCERPT_CHARS) {
+        None => text.to_owned(),
+        Some((end, _)) => format!("{}…", &text[..end]),
+    }
+}
+
+/// Column names for a message: comma-separated, shortened, at most
+/// [`LISTED_COLUMNS`] of them.
+fn column_list(columns: &[String]) -> String {
+    let mut list = columns
+        .iter()
+        .take(LISTED_COLUMNS)
+        .map(|c| excerpt(c))
+        .collect::<Vec<_>>()
+        .join(", ");
+    if columns.len() > LISTED_COLUMNS {
+        list.push_str(&format!(" and {} more", columns.len() - LISTED_COLUMNS));
+    }
+    list
+}
+
+/// A CSV reader error as a line error: the line and what is wrong.
+fn csv_row_error(name: &str, e: &csv::Error) -> AeroDataError {
+    let line = e.position().map_or(0, |p| p.line() as usize);
+    let message = match e.kind() {
+        csv::ErrorKind::UnequalLengths {
+            expected_len, len, ..
+        } => format!("{len} fields where the header has {expected_len}"),
+        _ => format!("not a CSV row: {e}"),
+    };
+    AeroDataError::Line {
+        path: name.to_owned(),
+        line,
+        message,
+    }
+}
+
+/// A cell as a finite number, or what is wrong with it.
+fn finite_cell(field: &str) -> Result<f64, String> {
+    match field.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(format!("`{}` is not a finite number", excerpt(field))),
+        Err(_) => Err(format!("`{}` is not a number", excerpt(field))),
+    }
+}
+
 /// Points (x, C) to fit, with optional weights, and where each came from.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct AeroData {
@@ -128,10 +182,20 @@ pub struct CsvColumns<'a> {
 /// starting with `#` are comments. Any column names; the others are ignored.
 ///
 /// # Errors
-/// The file unreadable, a column missing (with the ones there are), a value
-/// that is not a number (file, line and column), a short row.
+/// The file unreadable, or as [`parse_csv`].
 pub fn read_csv(path: &Path, columns: &CsvColumns) -> Result<AeroData, AeroDataError> {
     let text = std::fs::read_to_string(path).map_err(|e| io_error(path, e))?;
+    parse_csv(path, &text, columns)
+}
+
+/// Parse the text of a CSV table as [`read_csv`] does; `path` names it in
+/// messages and in the points' sources.
+///
+/// # Errors
+/// A column missing (with the ones there are); a row of another length than
+/// the header; a value that is not a finite number, or a weight that is not
+/// positive (file, line and column); no data rows.
+pub fn parse_csv(path: &Path, text: &str, columns: &CsvColumns) -> Result<AeroData, AeroDataError> {
     let name = path.display().to_string();
     let mut reader = csv::ReaderBuilder::new()
         .comment(Some(b'#'))
@@ -150,7 +214,7 @@ pub fn read_csv(path: &Path, columns: &CsvColumns) -> Result<AeroData, AeroDataE
             .ok_or_else(|| AeroDataError::NoColumn {
                 path: name.clone(),
                 column: column.to_owned(),
-                available: header.join(", "),
+                available: column_list(&header),
             })
     };
     let ix = find(columns.x)?;
@@ -161,27 +225,28 @@ pub fn read_csv(path: &Path, columns: &CsvColumns) -> Result<AeroData, AeroDataE
         ..AeroData::default()
     };
     for record in reader.records() {
-        let record = record.map_err(|e| {
-            let line = e.position().map_or(0, |p| p.line() as usize);
-            AeroDataError::Line {
-                path: name.clone(),
-                line,
-                message: format!("not a CSV row: {e}"),
-            }
-        })?;
+        let record = record.map_err(|e| csv_row_error(&name, &e))?;
         let line = record.position().map_or(0, |p| p.line() as usize);
+        let bad = |column: &str, message: String| AeroDataError::Line {
+            path: name.clone(),
+            line,
+            message: format!("column `{}`: {message}", excerpt(column)),
+        };
         let value = |i: usize, column: &str| -> Result<f64, AeroDataError> {
-            let field = record.get(i).unwrap_or("");
-            field.parse::<f64>().map_err(|_| AeroDataError::Line {
-                path: name.clone(),
-                line,
-                message: format!("column `{column}`: `{field}` is not a number"),
-            })
+            finite_cell(record.get(i).unwrap_or("")).map_err(|m| bad(column, m))
         };
         data.x.push(value(ix, columns.x)?);
         data.y.push(value(iy, columns.y)?);
         if let (Some(i), Some(w)) = (iw, data.weights.as_mut()) {
-            w.push(value(i, columns.weights.unwrap_or_default())?);
+            let column = columns.weights.unwrap_or_default();
+            let weight = value(i, column)?;
+            if weight <= 0.0 {
+                return Err(bad(
+                    column,
+                    format!("weight {weight} is not allowed: a weight must be > 0"),
+                ));
+            }
+            w.push(weight);
         }
         data.sources.push(format!("{name}:{line}"));
     }
@@ -217,7 +282,16 @@ impl FoamTable {
             ));
         }
         let last = &self.rows[self.rows.len() - n..];
-        Ok(last.iter().map(|(_, r)| r[i]).sum::<f64>() / n as f64)
+        // Each value over n, then summed: the mean of finite values cannot
+        // overflow on the way, whatever their size.
+        let mean = last.iter().map(|(_, r)| r[i] / n as f64).sum::<f64>();
+        if !mean.is_finite() {
+            return Err(data_error(
+                path,
+                format!("the mean of `{column}` over the last {n} rows is not finite"),
+            ));
+        }
+        Ok(mean)
     }
 
     fn column(&self, path: &Path, column: &str) -> Result<usize, AeroDataError> {
@@ -227,7 +301,7 @@ impl FoamTable {
             .ok_or_else(|| AeroDataError::NoColumn {
                 path: path.display().to_string(),
                 column: column.to_owned(),
-                available: self.columns.join(", "),
+                available: column_list(&self.columns),
             })
     }
 }
@@ -255,7 +329,7 @@ fn column_names(header: &str) -> Vec<String> {
 /// # Errors
 /// No header naming the columns, a row with another number of values than
 /// the header has columns (a truncated or garbled line), a value that is not
-/// a number; each with the file and line.
+/// a finite number; each with the file and line.
 pub fn parse_foam_table(path: &Path, text: &str) -> Result<FoamTable, AeroDataError> {
     let name = path.display().to_string();
     let line_error = |line: usize, message: String| AeroDataError::Line {
@@ -291,10 +365,7 @@ pub fn parse_foam_table(path: &Path, text: &str) -> Result<FoamTable, AeroDataEr
         let flat = trimmed.replace(['(', ')'], " ");
         let values = flat
             .split_whitespace()
-            .map(|v| {
-                v.parse::<f64>()
-                    .map_err(|_| line_error(line, format!("`{v}` is not a number")))
-            })
+            .map(|v| finite_cell(v).map_err(|m| line_error(line, m)))
             .collect::<Result<Vec<_>, _>>()?;
         if trimmed.matches('(').count() != trimmed.matches(')').count() {
             return Err(line_error(
@@ -390,19 +461,20 @@ pub fn map_cases(root: &Path, map: &CaseMap) -> Result<Vec<(PathBuf, f64)>, Aero
                 return Err(AeroDataError::NoColumn {
                     path: file.display().to_string(),
                     column: "case and x".to_owned(),
-                    available: header.join(", "),
+                    available: column_list(&header),
                 });
             };
+            let name = file.display().to_string();
             for record in reader.records() {
-                let record = record.map_err(|e| io_error(file, e))?;
+                let record = record.map_err(|e| csv_row_error(&name, &e))?;
                 let line = record.position().map_or(0, |p| p.line() as usize);
                 let case = record.get(ic).unwrap_or("");
-                let field = record.get(ix).unwrap_or("");
-                let x = field.parse::<f64>().map_err(|_| AeroDataError::Line {
-                    path: file.display().to_string(),
-                    line,
-                    message: format!("column `x`: `{field}` is not a number"),
-                })?;
+                let x =
+                    finite_cell(record.get(ix).unwrap_or("")).map_err(|m| AeroDataError::Line {
+                        path: name.clone(),
+                        line,
+                        message: format!("column `x`: {m}"),
+                    })?;
                 cases.push((root.join(case), x));
             }
         }
@@ -430,7 +502,11 @@ pub fn map_cases(root: &Path, map: &CaseMap) -> Result<Vec<(PathBuf, f64)>, Aero
                     Some(magnitude) => magnitude.parse::<f64>().map(|v| -v),
                     None => middle.parse::<f64>(),
                 };
-                if let Ok(x) = value {
+                // A folder whose value is not a finite number (`beta_inf`,
+                // `beta_template`) is not a case.
+                if let Ok(x) = value
+                    && x.is_finite()
+                {
                     cases.push((entry.path(), x));
                 }
             }

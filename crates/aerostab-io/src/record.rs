@@ -24,6 +24,22 @@
 //! Angles are unwrapped (a compass crossing 360° is not a full turn), and
 //! the yaw is shifted by whole turns so that the first relative yaw lies in
 //! (−180°, 180°].
+//!
+//! Allowed values (after conversion to the field's SI unit), each refused
+//! with the file, line and column otherwise:
+//! - time: finite; the kept rows (from the first full attitude) span at most
+//!   [`MAX_SPAN_S`] (one day), since validation integrates the model over the
+//!   whole record; and the closest two samples are no closer than
+//!   span / [`MAX_FORCED_STEPS`], since the simulation never steps over a
+//!   sample of the measured wind, so the closest spacing bounds its step;
+//! - wind speed: finite, ≥ 0 and at most [`MAX_WIND_SPEED_M_S`];
+//! - wind direction and yaw: finite and within ±[`MAX_HEADING_DEG`] (they may
+//!   be unwrapped, many turns, but not without bound);
+//! - roll: within ±[`MAX_ROLL_DEG`].
+//!
+//! A long time gap between rows is allowed within those bounds: the wind is
+//! interpolated linearly across it and the gap is reported
+//! ([`RecordSummary::longest_gap_s`]).
 
 use std::f64::consts::{PI, TAU};
 
@@ -34,6 +50,40 @@ use thiserror::Error;
 
 /// The fewest rows with both yaw and roll that a record must have.
 pub const MIN_ROWS: usize = 10;
+
+/// The largest wind speed a record may hold, m/s: far beyond any aerostat's
+/// survival wind (large tethered aerostats are rated to about 45 m/s) and at
+/// the limit of the model's incompressible aerodynamics (Mach 0.3 is about
+/// 100 m/s at sea level). A larger value is a corrupt cell or a wrong unit.
+pub const MAX_WIND_SPEED_M_S: f64 = 100.0;
+
+/// The largest size of a heading (yaw, wind direction), deg: about 2800
+/// turns. Unwrapped headings of many turns are allowed; no flight turns that
+/// often, so a larger value is a corrupt cell.
+pub const MAX_HEADING_DEG: f64 = 1e6;
+
+/// The largest size of a roll angle, deg: an attitude angle lies within ±180°
+/// (a sensor that reports 0..360° must be converted first).
+pub const MAX_ROLL_DEG: f64 = 180.0;
+
+/// The longest span of a record, s (one day): validation integrates the model
+/// over the whole record, so a time cell far off (a gap of years, a wrong
+/// unit) would make it integrate for that long.
+pub const MAX_SPAN_S: f64 = 86_400.0;
+
+/// The most integration steps a record may force: 2^20 = 1 048 576, the
+/// integrator's limit on the steps of one run (`aerostab::integrator`). The
+/// simulation steps no farther than the closest two samples of the measured
+/// wind, so it takes at least span / closest spacing steps; a record that
+/// forces more is refused here, at the row of the closest spacing, rather
+/// than by the integrator without a line. A day at 10 Hz is 864 000 steps.
+pub const MAX_FORCED_STEPS: f64 = 1_048_576.0;
+
+/// Column names and cell texts are shortened to this many characters in messages.
+const EXCERPT_CHARS: usize = 40;
+
+/// At most this many column names are listed in a message.
+const LISTED_COLUMNS: usize = 20;
 
 /// The five fields, their default columns and units.
 pub const FIELDS: [(&str, &str, &str); 5] = [
@@ -81,12 +131,60 @@ pub enum RecordError {
         column: String,
         available: String,
     },
+    /// A CSV row that cannot be read (another number of fields than the header).
+    #[error("{source_name}:{line}: {message}")]
+    BadRow {
+        source_name: String,
+        line: u64,
+        message: String,
+    },
+    /// A cell that is not a finite number; `text` is shortened for long cells.
     #[error("{source_name}:{line}: column `{column}`: `{text}` is not a number")]
     BadNumber {
         source_name: String,
         line: u64,
         column: String,
         text: String,
+    },
+    /// A number outside the allowed range of its field (see the module docs).
+    #[error(
+        "{source_name}:{line}: column `{column}` ({field}): `{text}` is out of range: {allowed}"
+    )]
+    OutOfRange {
+        source_name: String,
+        line: u64,
+        column: String,
+        field: &'static str,
+        text: String,
+        allowed: &'static str,
+    },
+    /// A row too far in time after the record's start ([`MAX_SPAN_S`]).
+    #[error(
+        "{source_name}:{line}: column `{column}`: time {t_s} s is {span_s} s after the record's start at {start_s} s; a record may span at most {max_s} s (one day), since validation integrates the model over all of it"
+    )]
+    SpanTooLong {
+        source_name: String,
+        line: u64,
+        column: String,
+        t_s: f64,
+        start_s: f64,
+        span_s: f64,
+        max_s: f64,
+    },
+    /// Two samples so close that the simulation would take too many steps
+    /// ([`MAX_FORCED_STEPS`]); `line` is the later of the two.
+    #[error(
+        "{source_name}:{line}: column `{column}`: time {t_s} s is only {spacing_s} s after the row before; the simulation steps no farther than the closest samples, so over the record's {span_s} s it would take {steps:.3e} steps, more than {max_steps} (resample the record or drop the row)"
+    )]
+    SpacingTooFine {
+        source_name: String,
+        line: u64,
+        column: String,
+        t_s: f64,
+        spacing_s: f64,
+        span_s: f64,
+        steps: f64,
+        max_steps: f64,
     },
     #[error("{source_name}:{line}: the time is missing")]
     MissingTime { source_name: String, line: u64 },
@@ -233,6 +331,52 @@ fn parse_cell(text: &str) -> Option<Result<f64, ()>> {
     )
 }
 
+/// `text` shortened to [`EXCERPT_CHARS`] characters, for messages.
+fn excerpt(text: &str) -> String {
+    match text.char_indices().nth(EXCERPT_CHARS) {
+        None => text.to_owned(),
+        Some((end, _)) => format!("{}…", &text[..end]),
+    }
+}
+
+/// The header's columns for a message: quoted, shortened, at most
+/// [`LISTED_COLUMNS`] of them.
+fn column_list(header: &[String]) -> String {
+    let mut list = header
+        .iter()
+        .take(LISTED_COLUMNS)
+        .map(|h| format!("`{}`", excerpt(h)))
+        .collect::<Vec<_>>()
+        .join(", ");
+    if header.len() > LISTED_COLUMNS {
+        list.push_str(&format!(" and {} more", header.len() - LISTED_COLUMNS));
+    }
+    list
+}
+
+/// Whether `v` (SI) is an allowed value of field `k` (the order of
+/// [`FIELDS`]); if not, what is allowed.
+fn check_range(k: usize, v: f64) -> Result<(), &'static str> {
+    // Degrees to radians rounds; the slack keeps ±180° itself allowed.
+    let within = |max_deg: f64| v.abs() <= max_deg.to_radians() * (1.0 + 1e-12);
+    let (ok, allowed) = match k {
+        0 => (v.is_finite(), "a time must be finite in seconds"),
+        1 => (
+            v.is_finite() && (0.0..=MAX_WIND_SPEED_M_S).contains(&v),
+            "a wind speed must be finite, >= 0 and at most 100 m/s (MAX_WIND_SPEED_M_S)",
+        ),
+        4 => (
+            within(MAX_ROLL_DEG),
+            "a roll angle must lie within ±180° (MAX_ROLL_DEG)",
+        ),
+        _ => (
+            within(MAX_HEADING_DEG),
+            "a heading must lie within ±1e6° (MAX_HEADING_DEG)",
+        ),
+    };
+    if ok { Ok(()) } else { Err(allowed) }
+}
+
 /// Unwraps angles (rad) across missing values.
 fn unwrap(values: &mut [f64]) {
     let mut prev: Option<f64> = None;
@@ -272,68 +416,91 @@ fn fill(times: &[f64], values: &mut [f64]) -> usize {
 /// Reads a flight record from CSV text; `source_name` names it in messages.
 ///
 /// # Errors
-/// Every [`RecordError`]: a missing column, a bad number, times that do not
-/// increase (with the line), too few rows, no wind at all.
+/// Every [`RecordError`]: a missing column, a row of another length than
+/// the header, a bad number or one out of its field's range, times that do
+/// not increase, a span too long or samples too close (each with the line
+/// and column), too few rows, no wind at all.
 pub fn read(source_name: &str, text: &str, map: &ColumnMap) -> Result<Record, RecordError> {
-    let csv_error = |e: csv::Error| RecordError::Csv {
-        source_name: source_name.to_owned(),
-        message: e.to_string(),
-    };
+    let name = || source_name.to_owned();
     let mut reader = csv::ReaderBuilder::new()
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
         .from_reader(text.as_bytes());
     let header: Vec<String> = reader
         .headers()
-        .map_err(csv_error)?
+        .map_err(|e| RecordError::Csv {
+            source_name: name(),
+            message: e.to_string(),
+        })?
         .iter()
         .map(str::to_owned)
         .collect();
-    let available = header
-        .iter()
-        .map(|h| format!("`{h}`"))
-        .collect::<Vec<_>>()
-        .join(", ");
     let mut index = [0usize; 5];
     for (k, (column, _)) in map.columns.iter().enumerate() {
         index[k] = header.iter().position(|h| h == column).ok_or_else(|| {
             if k == 0 {
                 RecordError::NoTimeColumn {
-                    source_name: source_name.to_owned(),
+                    source_name: name(),
                     column: column.clone(),
-                    available: available.clone(),
+                    available: column_list(&header),
                 }
             } else {
                 RecordError::UnknownColumn {
-                    source_name: source_name.to_owned(),
+                    source_name: name(),
                     field: FIELDS[k].0.to_owned(),
                     column: column.clone(),
-                    available: available.clone(),
+                    available: column_list(&header),
                 }
             }
         })?;
     }
     let mut cols: [Vec<f64>; 5] = Default::default();
+    let mut lines: Vec<u64> = Vec::new();
     for row in reader.records() {
-        let row = row.map_err(csv_error)?;
+        let row = row.map_err(|e| {
+            let line = e.position().map_or(0, csv::Position::line);
+            let message = match e.kind() {
+                csv::ErrorKind::UnequalLengths {
+                    expected_len, len, ..
+                } => format!("{len} fields where the header has {expected_len}"),
+                _ => e.to_string(),
+            };
+            RecordError::BadRow {
+                source_name: name(),
+                line,
+                message,
+            }
+        })?;
         let line = row.position().map_or(0, csv::Position::line);
         for k in 0..5 {
             let text = row.get(index[k]).unwrap_or("");
+            let column = || map.columns[k].0.clone();
             let value = match parse_cell(text) {
                 None if k == 0 => {
                     return Err(RecordError::MissingTime {
-                        source_name: source_name.to_owned(),
+                        source_name: name(),
                         line,
                     });
                 }
                 None => f64::NAN,
-                Some(Ok(v)) => v * map.columns[k].1,
+                Some(Ok(v)) => {
+                    let v = v * map.columns[k].1;
+                    check_range(k, v).map_err(|allowed| RecordError::OutOfRange {
+                        source_name: name(),
+                        line,
+                        column: column(),
+                        field: FIELDS[k].0,
+                        text: excerpt(text),
+                        allowed,
+                    })?;
+                    v
+                }
                 Some(Err(())) => {
                     return Err(RecordError::BadNumber {
-                        source_name: source_name.to_owned(),
+                        source_name: name(),
                         line,
-                        column: map.columns[k].0.clone(),
-                        text: text.to_owned(),
+                        column: column(),
+                        text: excerpt(text),
                     });
                 }
             };
@@ -342,7 +509,7 @@ pub fn read(source_name: &str, text: &str, map: &ColumnMap) -> Result<Record, Re
                 && value <= previous_s
             {
                 return Err(RecordError::NotIncreasing {
-                    source_name: source_name.to_owned(),
+                    source_name: name(),
                     line,
                     t_s: value,
                     previous_s,
@@ -350,6 +517,7 @@ pub fn read(source_name: &str, text: &str, map: &ColumnMap) -> Result<Record, Re
             }
             cols[k].push(value);
         }
+        lines.push(line);
     }
     let rows = cols[0].len();
     let [times, mut speed, mut direction, mut yaw, roll] = cols;
@@ -362,7 +530,7 @@ pub fn read(source_name: &str, text: &str, map: &ColumnMap) -> Result<Record, Re
         .collect();
     if both.len() < MIN_ROWS {
         return Err(RecordError::TooFewRows {
-            source_name: source_name.to_owned(),
+            source_name: name(),
             rows: both.len(),
             min: MIN_ROWS,
         });
@@ -370,11 +538,17 @@ pub fn read(source_name: &str, text: &str, map: &ColumnMap) -> Result<Record, Re
     for (k, v) in [(1, &speed), (2, &direction)] {
         if v.iter().all(|x| !x.is_finite()) {
             return Err(RecordError::Empty {
-                source_name: source_name.to_owned(),
+                source_name: name(),
                 column: map.columns[k].0.clone(),
             });
         }
     }
+    check_times(
+        source_name,
+        &map.columns[0].0,
+        &times[lead..],
+        &lines[lead..],
+    )?;
     unwrap(&mut direction);
     unwrap(&mut yaw);
     let interpolated = fill(&times, &mut speed) + fill(&times, &mut direction);
@@ -404,7 +578,7 @@ pub fn read(source_name: &str, text: &str, map: &ColumnMap) -> Result<Record, Re
         .fold(0.0, f64::max);
     let wind = WindSeries::new(rel.clone(), speed, direction.clone()).map_err(|error| {
         RecordError::Wind {
-            source_name: source_name.to_owned(),
+            source_name: name(),
             error,
         }
     })?;
@@ -431,4 +605,46 @@ pub fn read(source_name: &str, text: &str, map: &ColumnMap) -> Result<Record, Re
         },
         summary,
     })
+}
+
+/// The kept rows' times (strictly increasing, finite, at least two) against
+/// [`MAX_SPAN_S`] and [`MAX_FORCED_STEPS`]; `lines` are their line numbers.
+fn check_times(
+    source_name: &str,
+    column: &str,
+    times: &[f64],
+    lines: &[u64],
+) -> Result<(), RecordError> {
+    let start_s = times[0];
+    if let Some(i) = times.iter().position(|t| t - start_s > MAX_SPAN_S) {
+        return Err(RecordError::SpanTooLong {
+            source_name: source_name.to_owned(),
+            line: lines[i],
+            column: column.to_owned(),
+            t_s: times[i],
+            start_s,
+            span_s: times[i] - start_s,
+            max_s: MAX_SPAN_S,
+        });
+    }
+    let span_s = times[times.len() - 1] - start_s;
+    let closest = (1..times.len())
+        .map(|i| (i, times[i] - times[i - 1]))
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    if let Some((i, spacing_s)) = closest {
+        let steps = span_s / spacing_s;
+        if steps > MAX_FORCED_STEPS {
+            return Err(RecordError::SpacingTooFine {
+                source_name: source_name.to_owned(),
+                line: lines[i],
+                column: column.to_owned(),
+                t_s: times[i],
+                spacing_s,
+                span_s,
+                steps,
+                max_steps: MAX_FORCED_STEPS,
+            });
+        }
+    }
+    Ok(())
 }
