@@ -50,7 +50,8 @@ impl Default for MetricSettings {
     }
 }
 
-/// The metrics of MODEL.md §7, with units in the names.
+/// The metrics of MODEL.md §7, with units in the names. [`METRICS`] describes
+/// each (column name, symbol, unit, meaning, why it can be absent, label).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct Metrics {
     /// t_ψd, yaw decay time: the first time β crosses 0 (s).
@@ -88,25 +89,167 @@ pub struct Metrics {
     pub stage_d_s: Option<f64>,
 }
 
-impl Metrics {
-    /// The metric names, as in JSON and CSV, in a fixed order.
-    pub const NAMES: [&'static str; 12] = [
-        "t_psi_d_s",
-        "t_psi_p_s",
-        "psi_o_deg",
-        "t_psi_s_s",
-        "phi_o_deg",
-        "t_phi_p_s",
-        "omega_a_rad_s",
-        "phi_a_deg",
-        "stage_a_s",
-        "stage_b_s",
-        "stage_c_s",
-        "stage_d_s",
-    ];
+/// What one metric of [`Metrics`] is: the single description every consumer
+/// (JSON and CSV columns, figure labels, tables, the README) takes its words from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct MetricInfo {
+    /// The column name in JSON and CSV, with the unit in it (`t_psi_d_s`).
+    pub name: &'static str,
+    /// The paper's symbol (`t_ψd`, `line A`).
+    pub symbol: &'static str,
+    /// The unit of the value: `"s"`, `"deg"` or `"rad/s"`.
+    pub unit: &'static str,
+    /// What the metric measures and how it is located.
+    pub description: &'static str,
+    /// Why the metric can be absent (`None`).
+    pub absent_when: &'static str,
+    /// The figure label, `"{symbol} ({unit})"`.
+    pub label: &'static str,
+}
 
-    /// The values in the order of [`Metrics::NAMES`].
-    pub fn values(&self) -> [Option<f64>; 12] {
+/// Every metric of MODEL.md §7, in the fixed order of [`Metrics::NAMES`] and
+/// [`Metrics::values`]. The one list of the metrics: use its length
+/// ([`Metrics::COUNT`]) rather than a count of your own.
+pub const METRICS: [MetricInfo; 12] = [
+    MetricInfo {
+        name: "t_psi_d_s",
+        symbol: "t_ψd",
+        unit: "s",
+        description: "yaw decay time: the first time β crosses 0",
+        absent_when: "β does not cross 0 during the run (or β0 = 0)",
+        label: "t_ψd (s)",
+    },
+    MetricInfo {
+        name: "t_psi_p_s",
+        symbol: "t_ψp",
+        unit: "s",
+        description: "yaw peak time: the time of the largest |β| at an extremum of β after \
+                      that crossing",
+        absent_when: "no overshoot: β does not cross 0, or has no extremum after the crossing",
+        label: "t_ψp (s)",
+    },
+    MetricInfo {
+        name: "psi_o_deg",
+        symbol: "ψ_o",
+        unit: "deg",
+        description: "yaw overshoot: that largest |β| past 0 (positive)",
+        absent_when: "no overshoot: β does not cross 0, or has no extremum after the crossing",
+        label: "ψ_o (deg)",
+    },
+    MetricInfo {
+        name: "t_psi_s_s",
+        symbol: "t_ψs",
+        unit: "s",
+        description: "yaw settling time: after it |β| stays within settling_fraction·|β0| \
+                      to the end of the run",
+        absent_when: "not settled: the run ends outside the band settling_fraction·|β0| \
+                      (or β0 = 0)",
+        label: "t_ψs (s)",
+    },
+    MetricInfo {
+        name: "phi_o_deg",
+        symbol: "φ_o",
+        unit: "deg",
+        description: "roll peak: the largest |φ| of the run, at an extremum of φ or an end \
+                      (positive)",
+        absent_when: "no roll: φ is 0 at every extremum and at both ends",
+        label: "φ_o (deg)",
+    },
+    MetricInfo {
+        name: "t_phi_p_s",
+        symbol: "t_φp",
+        unit: "s",
+        description: "roll peak time: the time of φ_o",
+        absent_when: "no roll: φ is 0 at every extremum and at both ends",
+        label: "t_φp (s)",
+    },
+    MetricInfo {
+        name: "omega_a_rad_s",
+        symbol: "ω_a",
+        unit: "rad/s",
+        description: "stage-I roll oscillation frequency: π over the time between the first \
+                      two roll extrema after the step (the damped frequency)",
+        absent_when: "no oscillation: fewer than two roll extrema after the step",
+        label: "ω_a (rad/s)",
+    },
+    MetricInfo {
+        name: "phi_a_deg",
+        symbol: "φ_a",
+        unit: "deg",
+        description: "stage-I roll oscillation amplitude: half the difference of those two \
+                      extrema",
+        absent_when: "no oscillation: fewer than two roll extrema after the step",
+        label: "φ_a (deg)",
+    },
+    MetricInfo {
+        name: "stage_a_s",
+        symbol: "line A",
+        unit: "s",
+        description: "end of yaw stage I: the first time the yaw damping moment exceeds the \
+                      aerodynamic yaw moment in size",
+        absent_when: "never: the yaw damping moment never exceeds the aerodynamic yaw moment \
+                      in size (or β0 = 0)",
+        label: "line A (s)",
+    },
+    MetricInfo {
+        name: "stage_b_s",
+        symbol: "line B",
+        unit: "s",
+        description: "end of yaw stage II: the first time after line A that the two yaw \
+                      moments act the same way, i.e. β has crossed 0",
+        absent_when: "never: there is no line A, or the two yaw moments never act the same \
+                      way after it",
+        label: "line B (s)",
+    },
+    MetricInfo {
+        name: "stage_c_s",
+        symbol: "line C",
+        unit: "s",
+        description: "end of roll stage I: the first extremum of the roll's deviation from its \
+                      stage-II balance (Eq. 28) after the first swing whose size is below \
+                      oscillation_decay_fraction·φ_a",
+        absent_when: "never: there is no stage-I oscillation, no roll stiffness for a stage-II \
+                      balance, or the oscillation never decays below \
+                      oscillation_decay_fraction·φ_a",
+        label: "line C (s)",
+    },
+    MetricInfo {
+        name: "stage_d_s",
+        symbol: "line D",
+        unit: "s",
+        description: "start of roll stage III: the first time after line C that the \
+                      aerodynamic roll moment falls below roll_moment_decay_fraction of its \
+                      largest value, so the stage-II balance is lost and the roll returns",
+        absent_when: "never: there is no line C, no aerodynamic roll moment, or it never falls \
+                      below roll_moment_decay_fraction of its largest value after line C",
+        label: "line D (s)",
+    },
+];
+
+impl Metrics {
+    /// The number of metrics: the length of [`METRICS`].
+    pub const COUNT: usize = METRICS.len();
+
+    /// The metric names, as in JSON and CSV, in a fixed order: the `name`s of
+    /// [`METRICS`].
+    pub const NAMES: [&'static str; Self::COUNT] = {
+        let mut names = [""; Self::COUNT];
+        let mut i = 0;
+        while i < Self::COUNT {
+            names[i] = METRICS[i].name;
+            i += 1;
+        }
+        names
+    };
+
+    /// The description of the metric named `name` (a [`Metrics::NAMES`] entry).
+    pub fn info(name: &str) -> Option<&'static MetricInfo> {
+        const TABLE: &[MetricInfo; Metrics::COUNT] = &METRICS;
+        TABLE.iter().find(|m| m.name == name)
+    }
+
+    /// The values in the order of [`Metrics::NAMES`] (and of [`METRICS`]).
+    pub fn values(&self) -> [Option<f64>; Self::COUNT] {
         [
             self.t_psi_d_s,
             self.t_psi_p_s,
