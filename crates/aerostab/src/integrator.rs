@@ -9,6 +9,12 @@
 //! interpolant one of degree 3, so the quartic through the five nodes *is* the
 //! solver's interpolant: nothing is lost by storing it this way, and the
 //! trajectory can be evaluated anywhere after the run.
+//!
+//! Every run is bounded: it stores at most [`MAX_STEPS`] accepted steps. When
+//! the number of steps is known before integrating (RK4: duration / step;
+//! Dormand–Prince with a largest step: at least duration / largest step) a run
+//! over the limit fails before anything is allocated or integrated; otherwise
+//! it fails as soon as the limit is reached.
 
 use differential_equations::error::Error as DeError;
 use differential_equations::ode::{ODE, solve_ode};
@@ -21,6 +27,26 @@ use crate::dynamics::State;
 
 /// Number of dense-output nodes stored per step.
 const NODES: usize = 5;
+
+/// The most accepted steps one integration stores (and so takes): 2^20 =
+/// 1 048 576.
+///
+/// Each stored step holds its two end times and five 4-state nodes, 176 bytes,
+/// so a trajectory at the limit takes 2^20 × 176 B = 176 MiB (the vector's
+/// capacity doubles up to exactly 2^20, so there is no overshoot; the last
+/// reallocation briefly holds 88 + 176 = 264 MiB), and its scan grid
+/// (4 times per step) another 32 MiB: well under 1 GiB. It admits RK4 at
+/// 1e-4 s over 100 s (10^6 steps) and, at the paper's tolerances, runs about
+/// 1 900 times longer than the 100 s baseline (554 steps).
+///
+/// Rejected steps of the adaptive method are bounded too: at most as many as
+/// [`MAX_STEPS`] again, so no run takes more than 2 × [`MAX_STEPS`] steps.
+///
+/// The time is bounded with the memory: the paper preset at
+/// `run.max_step_s = 1e-4` (10^6 steps, then the metrics located on its
+/// 4 · 10^6-point scan grid) took 12 s and 210 MB resident in a release build
+/// on a shared 2-core machine; a debug build is many times slower.
+pub const MAX_STEPS: usize = 1 << 20;
 
 /// A right-hand side `dy/dt = f(t, y)` of the lateral model.
 pub trait System {
@@ -54,11 +80,34 @@ pub enum IntegrationError {
         fmt_state(state)
     )]
     StepSizeUnderflow { t_s: f64, state: State },
+    /// The run reached the limit on steps ([`MAX_STEPS`]) before its end.
     #[error(
-        "the step limit was reached at t = {t_s} s (state {})",
+        "the limit of {limit} steps (set by aerostab::integrator::MAX_STEPS) was reached at t = {t_s} s \
+         (state {}), before the end of the run: loosen run.rtol or run.atol, raise \
+         run.max_step_s, or shorten run.duration_s",
         fmt_state(state)
     )]
-    TooManySteps { t_s: f64, state: State },
+    TooManySteps {
+        t_s: f64,
+        state: State,
+        /// The limit that was reached.
+        limit: usize,
+    },
+    /// The run would take more steps than [`MAX_STEPS`], known before it started.
+    #[error(
+        "{what} would take {needed:.0} steps, more than the limit of {limit} stored steps \
+         (aerostab::integrator::MAX_STEPS, 176 MiB of trajectory); {advice}"
+    )]
+    TooManyStepsAhead {
+        /// The number of steps the settings imply (a lower bound for an
+        /// adaptive method); may be infinite.
+        needed: f64,
+        limit: usize,
+        /// Which settings imply it, by their configuration keys.
+        what: &'static str,
+        /// How to bring it within the limit.
+        advice: &'static str,
+    },
     #[error("bad integrator settings: {message}")]
     BadSettings { message: String },
 }
@@ -125,19 +174,31 @@ impl DenseTrajectory {
         self.steps.last().map_or(0.0, |s| s.t1)
     }
 
-    /// The state at time t (clamped to the integrated span).
-    pub fn at(&self, t_s: f64) -> State {
+    /// The state at time t (clamped to the integrated span), or `None` for an
+    /// empty trajectory (no step was taken).
+    pub fn get(&self, t_s: f64) -> Option<State> {
         let i = self
             .steps
             .partition_point(|s| s.t1 < t_s)
             .min(self.steps.len().saturating_sub(1));
-        let step = &self.steps[i];
-        step.eval(t_s.clamp(step.t0, step.t1))
+        let step = self.steps.get(i)?;
+        Some(step.eval(t_s.clamp(step.t0, step.t1)))
     }
 
-    /// The final state.
+    /// The state at time t (clamped to the integrated span). An empty
+    /// trajectory has no state to give: every component is NaN (never a
+    /// made-up number, never a panic). [`simulate`](crate::simulation::simulate)
+    /// never returns an empty trajectory; use [`DenseTrajectory::get`] where
+    /// one can occur.
+    pub fn at(&self, t_s: f64) -> State {
+        self.get(t_s).unwrap_or([f64::NAN; 4])
+    }
+
+    /// The final state (NaN for an empty trajectory, as [`DenseTrajectory::at`]).
     pub fn last(&self) -> State {
-        self.steps.last().map_or([0.0; 4], |s| s.nodes[NODES - 1])
+        self.steps
+            .last()
+            .map_or([f64::NAN; 4], |s| s.nodes[NODES - 1])
     }
 
     /// Times at which the solver's polynomial pieces join, and the interior
@@ -171,6 +232,8 @@ pub type StopRequest = Option<String>;
 
 struct Recorder<'a, M: FnMut(f64, &State) -> StopRequest> {
     trajectory: DenseTrajectory,
+    /// The most steps to store ([`MAX_STEPS`]).
+    limit: usize,
     failure: Option<IntegrationError>,
     stopped: Option<(f64, String)>,
     monitor: &'a mut M,
@@ -198,6 +261,14 @@ impl<M: FnMut(f64, &State) -> StopRequest> Solout<f64, State> for Recorder<'_, M
         }
         // The first call is the initial point (t_prev == t_curr): nothing to store.
         if t_curr > t_prev {
+            if self.trajectory.steps.len() >= self.limit {
+                self.failure = Some(IntegrationError::TooManySteps {
+                    t_s: t_prev,
+                    state: self.trajectory.last(),
+                    limit: self.limit,
+                });
+                return ControlFlag::Terminate;
+            }
             let mut nodes = [[0.0; 4]; NODES];
             for (i, node) in nodes.iter_mut().enumerate() {
                 let t = if i == NODES - 1 {
@@ -239,6 +310,8 @@ impl<S: System> ODE<f64, State> for Rhs<'_, S> {
 /// How an integration ended.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Integration {
+    /// At least one step, unless the monitor stopped the run at the initial
+    /// point (then empty, and `stopped` says so).
     pub trajectory: DenseTrajectory,
     /// Set when the monitor stopped the run: the time and its reason.
     pub stopped: Option<(f64, String)>,
@@ -248,8 +321,10 @@ pub struct Integration {
 /// `monitor(t, y)` may ask to stop by returning a reason.
 ///
 /// # Errors
-/// A non-finite state, a step-size underflow or the step limit, each with the
-/// time and state where it happened; bad settings.
+/// A non-finite state, a step-size underflow or the step limit ([`MAX_STEPS`]),
+/// each with the time and state where it happened; a run that would exceed the
+/// step limit, before it starts ([`IntegrationError::TooManyStepsAhead`]); bad
+/// settings.
 pub fn integrate<S: System, M: FnMut(f64, &State) -> StopRequest>(
     system: &S,
     y0: State,
@@ -258,6 +333,20 @@ pub fn integrate<S: System, M: FnMut(f64, &State) -> StopRequest>(
     method: Method,
     monitor: &mut M,
 ) -> Result<Integration, IntegrationError> {
+    integrate_bounded(system, y0, t0, t1, method, monitor, MAX_STEPS)
+}
+
+/// As [`integrate`], storing at most `limit` steps ([`MAX_STEPS`] there; a
+/// small limit in tests).
+fn integrate_bounded<S: System, M: FnMut(f64, &State) -> StopRequest>(
+    system: &S,
+    y0: State,
+    t0: f64,
+    t1: f64,
+    method: Method,
+    monitor: &mut M,
+    limit: usize,
+) -> Result<Integration, IntegrationError> {
     if !t0.is_finite() || !t1.is_finite() || t1 <= t0 {
         return Err(IntegrationError::BadSettings {
             message: format!("the end time {t1} s must be finite and after the start {t0} s"),
@@ -265,6 +354,7 @@ pub fn integrate<S: System, M: FnMut(f64, &State) -> StopRequest>(
     }
     let mut recorder = Recorder {
         trajectory: DenseTrajectory::default(),
+        limit,
         failure: None,
         stopped: None,
         monitor,
@@ -282,10 +372,24 @@ pub fn integrate<S: System, M: FnMut(f64, &State) -> StopRequest>(
                     message: format!("tolerances must be positive (rtol {rtol}, atol {atol})"),
                 });
             }
+            if let Some(h) = max_step_s {
+                let needed = ((t1 - t0) / h).ceil();
+                if needed.is_nan() || needed > limit as f64 {
+                    return Err(IntegrationError::TooManyStepsAhead {
+                        needed,
+                        limit,
+                        what: "Dormand–Prince over run.duration_s with steps no longer than \
+                               run.max_step_s (or the measured wind's sample spacing)",
+                        advice: "raise run.max_step_s or shorten run.duration_s",
+                    });
+                }
+            }
+            // The solver counts accepted and rejected steps; the recorder stops
+            // at `limit` accepted ones.
             let mut solver = ExplicitRungeKutta::dopri5()
                 .rtol(rtol)
                 .atol(atol)
-                .max_steps(50_000_000);
+                .max_steps(limit.saturating_mul(2));
             if let Some(h) = max_step_s {
                 solver = solver.h_max(h);
             }
@@ -300,7 +404,20 @@ pub fn integrate<S: System, M: FnMut(f64, &State) -> StopRequest>(
                     message: format!("the RK4 step must be positive, got {step_s} s"),
                 });
             }
-            let mut solver = ExplicitRungeKutta::rk4(step_s);
+            // ⌈span / step⌉ steps, and possibly one more: the accumulated time
+            // can fall short of t1 by a rounding error, which a last sliver
+            // step closes.
+            let needed = ((t1 - t0) / step_s).ceil() + 1.0;
+            if needed.is_nan() || needed > limit as f64 {
+                return Err(IntegrationError::TooManyStepsAhead {
+                    needed,
+                    limit,
+                    what: "RK4 over run.duration_s at run.step_s (⌈duration / step⌉ + 1)",
+                    advice: "lengthen run.step_s or shorten run.duration_s",
+                });
+            }
+            recorder.trajectory.steps.reserve_exact(needed as usize);
+            let mut solver = ExplicitRungeKutta::rk4(step_s).max_steps(limit);
             solve_ode(&mut solver, &rhs, t0, t1, &y0, &mut recorder)
         }
     };
@@ -309,13 +426,28 @@ pub fn integrate<S: System, M: FnMut(f64, &State) -> StopRequest>(
     }
     let solution = result.map_err(|e| match e {
         DeError::StepSize { t, y } => IntegrationError::StepSizeUnderflow { t_s: t, state: y },
-        DeError::MaxSteps { t, y } => IntegrationError::TooManySteps { t_s: t, state: y },
+        DeError::MaxSteps { t, y } => IntegrationError::TooManySteps {
+            t_s: t,
+            state: y,
+            limit: match method {
+                Method::DormandPrince { .. } => limit.saturating_mul(2),
+                Method::Rk4 { .. } => limit,
+            },
+        },
         DeError::Stiffness { t, y } => IntegrationError::StepSizeUnderflow { t_s: t, state: y },
         other => IntegrationError::BadSettings {
             message: format!("{other:?}"),
         },
     })?;
     let mut trajectory = recorder.trajectory;
+    // The solver refuses a first step longer than the span and otherwise
+    // takes at least one, but an empty trajectory must never pass for a
+    // finished run: only a stop at the initial point leaves one.
+    if trajectory.is_empty() && recorder.stopped.is_none() {
+        return Err(IntegrationError::BadSettings {
+            message: format!("no step was taken from {t0} s to {t1} s"),
+        });
+    }
     trajectory.stats = IntegrationStats {
         accepted_steps: solution.steps.accepted,
         rejected_steps: solution.steps.rejected,
@@ -423,5 +555,182 @@ mod tests {
             })
             .fold(0.0, f64::max);
         assert!(worst < 1e-8, "dense output error {worst:e}");
+    }
+
+    /// y' = −y, counting the right-hand-side evaluations.
+    struct Decay(std::cell::Cell<usize>);
+
+    impl System for Decay {
+        fn rhs(&self, _t: f64, y: &State) -> State {
+            self.0.set(self.0.get() + 1);
+            [-y[0], 0.0, 0.0, 0.0]
+        }
+    }
+
+    fn dp5(max_step_s: Option<f64>) -> Method {
+        Method::DormandPrince {
+            rtol: 1e-9,
+            atol: 1e-12,
+            max_step_s,
+            initial_step_s: None,
+        }
+    }
+
+    #[test]
+    fn rk4_beyond_ten_thousand_steps_runs_to_the_end() {
+        // 101 s at 0.01 s is 10 100 steps: the crate's default cap of 10 000
+        // stopped it at t = 100 s ("step limit was reached"). Every step is
+        // stored, and the last lands on the end time.
+        let sys = Decay(Default::default());
+        let out = integrate(
+            &sys,
+            [1.0, 0.0, 0.0, 0.0],
+            0.0,
+            101.0,
+            Method::Rk4 { step_s: 0.01 },
+            &mut |_, _| None,
+        )
+        .unwrap();
+        let n = out.trajectory.len();
+        assert!((10_100..=10_101).contains(&n), "{n} steps");
+        assert_eq!(out.trajectory.stats.accepted_steps, n);
+        assert_eq!(out.trajectory.end_s(), 101.0);
+        // RK4 at h = 0.01 follows e^{−t} to ~1e-10 relative over 101 s.
+        let y = out.trajectory.last()[0];
+        assert!((y / (-101f64).exp() - 1.0).abs() < 1e-8, "{y:e}");
+    }
+
+    #[test]
+    fn a_step_count_known_ahead_fails_before_any_evaluation() {
+        // RK4: ⌈100 / 1e-5⌉ + 1 = 10 000 001 steps > 2^20; Dormand–Prince with
+        // a largest step of 1e-5 s needs at least 10^7. Both are refused with
+        // no right-hand side evaluated (nothing integrated, nothing allocated).
+        for (method, keys) in [
+            (
+                Method::Rk4 { step_s: 1e-5 },
+                ["run.duration_s", "run.step_s"],
+            ),
+            (dp5(Some(1e-5)), ["run.duration_s", "run.max_step_s"]),
+        ] {
+            let sys = Decay(Default::default());
+            let err = integrate(
+                &sys,
+                [1.0, 0.0, 0.0, 0.0],
+                0.0,
+                100.0,
+                method,
+                &mut |_, _| None,
+            )
+            .unwrap_err();
+            assert_eq!(sys.0.get(), 0, "{method:?}");
+            match &err {
+                IntegrationError::TooManyStepsAhead { needed, limit, .. } => {
+                    assert!(*needed >= 1e7 && *needed <= 1e7 + 1.0, "{needed}");
+                    assert_eq!(*limit, MAX_STEPS);
+                }
+                other => panic!("expected TooManyStepsAhead, got {other:?}"),
+            }
+            let text = err.to_string();
+            for key in keys {
+                assert!(text.contains(key), "{text}");
+            }
+            assert!(text.contains("1048576"), "{text}");
+        }
+    }
+
+    #[test]
+    fn the_limit_holds_exactly_at_and_above_it() {
+        // RK4 over 1 s at 0.01 s: ⌈100⌉ + 1 = 101 steps counted ahead. A limit
+        // of 101 admits it (100 stored); a limit of 100 refuses it ahead.
+        let run = |limit| {
+            integrate_bounded(
+                &Decay(Default::default()),
+                [1.0, 0.0, 0.0, 0.0],
+                0.0,
+                1.0,
+                Method::Rk4 { step_s: 0.01 },
+                &mut |_, _| None,
+                limit,
+            )
+        };
+        assert_eq!(run(101).unwrap().trajectory.len(), 100);
+        assert!(matches!(
+            run(100),
+            Err(IntegrationError::TooManyStepsAhead { needed, limit: 100, .. }) if needed == 101.0
+        ));
+    }
+
+    #[test]
+    fn an_adaptive_run_stops_as_soon_as_the_limit_is_reached() {
+        // Dormand–Prince on y' = −y over 1000 s at rtol 1e-9 takes some
+        // hundreds of steps; with a limit of 50 it stops after exactly 50
+        // stored steps, at the end of the 50th, with the state there.
+        let sys = Decay(Default::default());
+        let err = integrate_bounded(
+            &sys,
+            [1.0, 0.0, 0.0, 0.0],
+            0.0,
+            1000.0,
+            dp5(None),
+            &mut |_, _| None,
+            50,
+        )
+        .unwrap_err();
+        match err {
+            IntegrationError::TooManySteps { t_s, state, limit } => {
+                assert_eq!(limit, 50);
+                assert!(t_s > 0.0 && t_s < 1000.0, "{t_s}");
+                // The state is the solution there: e^{−t} to the tolerance.
+                assert!(
+                    (state[0] / (-t_s).exp() - 1.0).abs() < 1e-6,
+                    "{state:?} at {t_s}"
+                );
+            }
+            other => panic!("expected TooManySteps, got {other:?}"),
+        }
+        // The whole run needs more than 50 steps: without the limit it ends.
+        let full = integrate(
+            &Decay(Default::default()),
+            [1.0, 0.0, 0.0, 0.0],
+            0.0,
+            1000.0,
+            dp5(None),
+            &mut |_, _| None,
+        )
+        .unwrap();
+        assert!(full.trajectory.len() > 50, "{}", full.trajectory.len());
+    }
+
+    #[test]
+    fn an_empty_trajectory_has_no_state_and_does_not_panic() {
+        let empty = DenseTrajectory::default();
+        assert_eq!(empty.get(1.0), None);
+        assert!(empty.at(1.0).iter().all(|v| v.is_nan()));
+        assert!(empty.last().iter().all(|v| v.is_nan()));
+        assert!(empty.scan_grid().is_empty());
+    }
+
+    #[test]
+    fn a_stop_at_the_initial_point_leaves_an_empty_trajectory() {
+        // The monitor sees the initial point first: stopping there leaves no
+        // step, and says so, rather than returning a trajectory to index into.
+        let out = integrate(
+            &Decay(Default::default()),
+            [1.0, 0.0, 0.0, 0.0],
+            0.0,
+            1.0,
+            dp5(None),
+            &mut |t, _| (t == 0.0).then(|| "at once".to_owned()),
+        )
+        .unwrap();
+        assert!(out.trajectory.is_empty());
+        assert_eq!(out.stopped, Some((0.0, "at once".to_owned())));
+    }
+
+    #[test]
+    fn a_stored_step_is_176_bytes() {
+        // The memory figure of MAX_STEPS: 2^20 steps × 176 B = 176 MiB.
+        assert_eq!(std::mem::size_of::<DenseStep>(), 176);
+        assert_eq!(MAX_STEPS * std::mem::size_of::<DenseStep>(), 176 << 20);
     }
 }
