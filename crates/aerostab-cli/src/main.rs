@@ -308,7 +308,7 @@ struct CompareArgs {
     /// End of the range (default: where both fit ranges end).
     #[arg(long, value_name = "X", allow_hyphen_values = true)]
     to: Option<f64>,
-    /// Grid points over the range.
+    /// Grid points over the range, 2 to 100000.
     #[arg(long, default_value_t = 101)]
     points: usize,
     /// Write compare.svg and compare.png into this folder.
@@ -440,6 +440,13 @@ impl Failure {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    // Ctrl-C: remove the temporary files of writes in progress (a long
+    // time series is tens of MB), then stop as an interrupted process does.
+    // A sweep's `.partial` files stay: `--resume` continues from them.
+    let _ = ctrlc::set_handler(|| {
+        aerostab_io::output::remove_unfinished();
+        std::process::exit(130);
+    });
     let result = match cli.command {
         Command::Simulate(args) => simulate::simulate(&args),
         Command::Inspect(args) => simulate::inspect(&args),

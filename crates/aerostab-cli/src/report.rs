@@ -4,6 +4,7 @@ use std::fmt::Write;
 
 use aerostab::dynamics::Derived;
 use aerostab::integrator::Method;
+use aerostab::metrics::Metrics;
 use aerostab::simulation::{RunSpec, Simulation};
 
 fn value(v: Option<f64>, unit: &str, why_absent: &str) -> String {
@@ -36,81 +37,47 @@ pub fn metrics_table(name: &str, run: &RunSpec, sim: &Simulation) -> String {
         sim.stats.accepted_steps
     );
     let band = run.metrics.settling_fraction * run.beta0_rad.to_degrees().abs();
-    let rows = [
-        ("yaw", "", None, "", ""),
+    // Yaw then roll, each in the order a reader of the response meets them.
+    let groups: [(&str, [&str; 6]); 2] = [
         (
-            "  t_ψd",
-            "yaw decay time (β first crosses 0)",
-            m.t_psi_d_s,
-            "s",
-            "β does not cross 0",
-        ),
-        ("  t_ψp", "yaw peak time", m.t_psi_p_s, "s", "no overshoot"),
-        (
-            "  ψ_o",
-            "yaw overshoot past 0",
-            m.psi_o_deg,
-            "deg",
-            "no overshoot",
+            "yaw",
+            [
+                "t_psi_d_s",
+                "t_psi_p_s",
+                "psi_o_deg",
+                "t_psi_s_s",
+                "stage_a_s",
+                "stage_b_s",
+            ],
         ),
         (
-            "  t_ψs",
-            "yaw settling time",
-            m.t_psi_s_s,
-            "s",
-            "not settled by the end",
-        ),
-        (
-            "  A",
-            "yaw stage I ends (|damping| > |moment|)",
-            m.stage_a_s,
-            "s",
-            "never",
-        ),
-        (
-            "  B",
-            "yaw stage II ends (both act the same way)",
-            m.stage_b_s,
-            "s",
-            "never",
-        ),
-        ("roll", "", None, "", ""),
-        ("  φ_o", "roll peak |φ|", m.phi_o_deg, "deg", "no roll"),
-        ("  t_φp", "roll peak time", m.t_phi_p_s, "s", "no roll"),
-        (
-            "  ω_a",
-            "stage-I oscillation frequency",
-            m.omega_a_rad_s,
-            "rad/s",
-            "no oscillation",
-        ),
-        (
-            "  φ_a",
-            "stage-I oscillation amplitude",
-            m.phi_a_deg,
-            "deg",
-            "no oscillation",
-        ),
-        (
-            "  C",
-            "roll stage I ends (oscillation decayed)",
-            m.stage_c_s,
-            "s",
-            "never",
-        ),
-        (
-            "  D",
-            "roll stage III starts (aero roll moment gone)",
-            m.stage_d_s,
-            "s",
-            "never",
+            "roll",
+            [
+                "phi_o_deg",
+                "t_phi_p_s",
+                "omega_a_rad_s",
+                "phi_a_deg",
+                "stage_c_s",
+                "stage_d_s",
+            ],
         ),
     ];
-    for (sym, what, v, unit, why) in rows {
-        if what.is_empty() {
-            let _ = writeln!(s, "{sym}");
-        } else {
-            let _ = writeln!(s, "{sym:<8}{what:<48}{}", value(v, unit, why));
+    for (group, names) in groups {
+        let _ = writeln!(s, "{group}");
+        for info in names.iter().filter_map(|n| Metrics::info(n)) {
+            // The description's head, before its definition.
+            let what = info
+                .description
+                .split(':')
+                .next()
+                .unwrap_or(info.description);
+            let v = m.get(info.name).flatten();
+            let _ = writeln!(
+                s,
+                "  {:<8}{what:<48}{}",
+                info.symbol,
+                value(v, info.unit, info.absent_when)
+            );
         }
     }
     let _ = writeln!(

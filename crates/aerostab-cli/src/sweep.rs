@@ -5,6 +5,7 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+use aerostab::metrics::{METRICS, Metrics};
 use aerostab::optimum::OptimumError;
 use aerostab_io::case::{CaseError, CaseOutcome, CaseSetup, columns, key_paths};
 use aerostab_io::objective::Objective;
@@ -113,22 +114,6 @@ pub fn write_figure(dir: &Path, stem: &str, svg: &str) -> Result<(), Failure> {
     write_atomic(&dir.join(format!("{stem}.png")), &png).map_err(io)
 }
 
-/// Labels of the metrics in figures, with units.
-pub const METRIC_LABELS: [&str; 12] = [
-    "t_ψd (s)",
-    "t_ψp (s)",
-    "ψ_o (deg)",
-    "t_ψs (s)",
-    "φ_o (deg)",
-    "t_φp (s)",
-    "ω_a (rad/s)",
-    "φ_a (deg)",
-    "line A (s)",
-    "line B (s)",
-    "line C (s)",
-    "line D (s)",
-];
-
 /// The figures of a 1-D study: responses overlaid and every metric against the parameter.
 pub fn study_figures(
     dir: &Path,
@@ -167,7 +152,7 @@ pub fn study_figures(
     let svg =
         responses_svg(title, &curves, yaw_band_deg).map_err(|e| Failure::run(e.to_string()))?;
     write_figure(dir, "responses", &svg)?;
-    let columns: Vec<Vec<Option<f64>>> = (0..12)
+    let columns: Vec<Vec<Option<f64>>> = (0..Metrics::COUNT)
         .map(|k| {
             outcomes
                 .iter()
@@ -179,10 +164,13 @@ pub fn study_figures(
                 .collect()
         })
         .collect();
-    let panels: Vec<MetricSeries> = METRIC_LABELS
+    let panels: Vec<MetricSeries> = METRICS
         .iter()
         .zip(&columns)
-        .map(|(label, values)| MetricSeries { label, values })
+        .map(|(m, values)| MetricSeries {
+            label: m.label,
+            values,
+        })
         .collect();
     let svg = metrics_svg(title, parameter_label, values, &panels)
         .map_err(|e| Failure::run(e.to_string()))?;

@@ -243,3 +243,49 @@ fn thread_counts_beyond_the_cores_are_capped_not_a_hang() {
     // Header and two cases.
     assert_eq!(csv.lines().count(), 3, "{csv}");
 }
+
+#[test]
+fn identify_free_keys_are_checked_and_named() {
+    let record = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/synthetic_flight.csv"
+    );
+    // The same key twice made a singular problem with NaN correlations.
+    fails(
+        &[
+            "identify",
+            "--record",
+            record,
+            "--free",
+            "inertia.j_psi_scale,inertia.j_psi_scale",
+        ],
+        2,
+        &["--free inertia.j_psi_scale", "given twice"],
+    );
+    // An unknown key is named at --free, not as "parameter 0" or a --set.
+    fails(
+        &[
+            "identify",
+            "--record",
+            record,
+            "--free",
+            "inertia.j_psi_scal",
+        ],
+        2,
+        &["--free inertia.j_psi_scal", "unknown key"],
+    );
+    // Bounds take the one KEY=MIN:MAX parser.
+    fails(
+        &[
+            "identify",
+            "--record",
+            record,
+            "--free",
+            "inertia.j_psi_scale",
+            "--bounds",
+            "inertia.j_psi_scale=50:10",
+        ],
+        2,
+        &["--bounds", "MIN 50 is not below MAX 10"],
+    );
+}

@@ -2,9 +2,28 @@
 //! and renamed into place, so that a reader never sees half a result.
 
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 use aerostab::simulation::Sample;
+
+/// Temporary files being written now, so that an interrupted process can
+/// remove them ([`remove_unfinished`]) instead of leaving hidden files.
+static UNFINISHED: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn unfinished() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
+    UNFINISHED
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+/// Removes the temporary files of writes still in progress: what a Ctrl-C
+/// handler calls before the process exits, so no half-written file stays.
+pub fn remove_unfinished() {
+    for path in unfinished().drain(..) {
+        let _ = std::fs::remove_file(path);
+    }
+}
 
 /// Writes `bytes` to `path` atomically (temp file + rename in the same folder).
 ///
@@ -18,6 +37,19 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let with_path =
         |e: std::io::Error| std::io::Error::new(e.kind(), format!("{}: {e}", path.display()));
     let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(with_path)?;
+    let tmp_path = tmp.path().to_path_buf();
+    unfinished().push(tmp_path.clone());
+    let result = write_synced(&mut tmp, bytes, &with_path)
+        .and_then(|()| tmp.persist(path).map(drop).map_err(|e| with_path(e.error)));
+    unfinished().retain(|p| *p != tmp_path);
+    result
+}
+
+fn write_synced(
+    tmp: &mut tempfile::NamedTempFile,
+    bytes: &[u8],
+    with_path: &dyn Fn(std::io::Error) -> std::io::Error,
+) -> std::io::Result<()> {
     tmp.write_all(bytes).map_err(with_path)?;
     tmp.as_file().sync_all().map_err(with_path)?;
     // A temp file is private (0600); a result file is for everyone to read.
@@ -28,7 +60,6 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
             .set_permissions(std::fs::Permissions::from_mode(0o644))
             .map_err(with_path)?;
     }
-    tmp.persist(path).map_err(|e| with_path(e.error))?;
     Ok(())
 }
 
