@@ -13,8 +13,8 @@ use aerostab_io::coefficient_toml::{AERO_KEYS, polynomial_snippet, read_referenc
 use aerostab_io::output::write_atomic;
 use serde_json::json;
 
+use crate::plot::write_figure;
 use crate::plot::{comparison_svg, fit_svg};
-use crate::sweep::write_figure;
 use crate::{CompareArgs, Failure, FitArgs};
 
 /// Points of the fitted curve in the figure.

@@ -9,8 +9,8 @@ use aerostab_io::study::{Axis, Bounds};
 use aerostab_io::{KeyPath, LoadedConfig, load};
 use serde_json::{Value, json};
 
+use crate::plot::write_figure;
 use crate::plot::{ModeTrend, locus_svg, mode_trends_svg};
-use crate::sweep::write_figure;
 use crate::{Failure, StabilityArgs, read_source};
 
 /// The most points a locus may have: each is an equilibrium and an

@@ -9,8 +9,8 @@ use aerostab_io::output::write_atomic;
 use aerostab_io::record::{ColumnMap, Record, read};
 use serde_json::json;
 
+use crate::plot::write_figure;
 use crate::plot::{ValidationFigure, validation_svg};
-use crate::sweep::write_figure;
 use crate::{Failure, ValidateArgs, read_source};
 
 /// Reads and maps a flight record.

@@ -27,6 +27,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::Pos;
 
 mod colormap;
+mod files;
 mod fit;
 mod flight;
 mod legend;
@@ -39,6 +40,7 @@ mod scale;
 mod stability;
 mod study;
 
+pub use files::{study_figures, write_figure};
 pub use fit::{comparison_svg, fit_svg};
 pub use flight::{ValidationFigure, validation_svg};
 pub use metrics::{MetricSeries, metrics_svg};
