@@ -7,7 +7,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use aerostab::studies::{
+use aerostab::paper_studies::{
     BASELINE_BETA0_DEG, PAYLOAD_STATIONS_M, PaperStudy, SETTLING_FRACTION, StudyDesign, TABLE_8,
     Verdict, judge_baseline, judge_direction_study, judge_payload_study, judge_speed_study,
     paper_studies, yaw_band_deg,
@@ -21,7 +21,8 @@ use aerostab_io::preset;
 use aerostab_io::study::{Axis, Bounds, Combine, Plan, StudyOptions, run_study};
 use serde_json::json;
 
-use crate::sweep::{Runner, study_figures, write_figure};
+use crate::plot::{study_figures, write_figure};
+use crate::sweep::Runner;
 use crate::{Failure, ReproduceArgs};
 
 /// A study of the paper, run.

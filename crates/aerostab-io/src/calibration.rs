@@ -14,7 +14,7 @@
 
 use aerostab::metrics::Metrics;
 use aerostab::optimum::{OptimumError, minimize};
-use aerostab::studies::{
+use aerostab::paper_studies::{
     PAYLOAD_PEAK_TIMES_S, PAYLOAD_STATIONS_M, TABLE_8, judge_payload_study, yaw_band_deg,
 };
 use rayon::prelude::*;

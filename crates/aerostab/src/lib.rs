@@ -49,7 +49,7 @@ pub mod metrics;
 pub mod optimum;
 pub mod simulation;
 pub mod stability;
-pub mod studies;
+pub mod paper_studies;
 pub mod test_models;
 pub mod trim;
 pub mod validation;
