@@ -222,14 +222,18 @@ pub fn calibrate() -> Result<Calibration, CalibrationError> {
 
 /// A value as the preset writes it (exponent form for the small slopes).
 fn shown(v: &Value) -> String {
+    let number = |x: f64| {
+        if x == 0.0 {
+            "0.0".to_owned()
+        } else {
+            format!("{x:e}")
+        }
+    };
     match v {
         Value::Number(x) => format!("{x}"),
         Value::Numbers(xs) => format!(
             "[{}]",
-            xs.iter()
-                .map(|x| format!("{x:e}"))
-                .collect::<Vec<_>>()
-                .join(", ")
+            xs.iter().map(|x| number(*x)).collect::<Vec<_>>().join(", ")
         ),
         other => other.to_string(),
     }
