@@ -1,12 +1,34 @@
 //! `aerostab synth`: a synthetic flight record from the model.
+//!
+//! Refused up front, exit 2, before anything is simulated or written: a
+//! setting out of range ([`aerostab::synthetic_flight::check`]), among them
+//! `--duration` beyond a day (`MAX_DURATION_S`) and an `--interval` that
+//! would make more than `MAX_ROWS` (400 000) rows, which would otherwise run
+//! for minutes with no output and fail in the simulation.
 
 use aerostab::Model;
+use aerostab::integrator::IntegrationError;
+use aerostab::simulation::SimulationError;
+use aerostab::synthetic_flight::SynthError;
 use aerostab_io::load;
 use aerostab_io::output::write_atomic;
 use aerostab_io::synth::{SynthSettings, record_csv, synthesize};
 use serde_json::json;
 
 use crate::{Failure, SynthArgs, read_source};
+
+/// The command-line flag of a [`SynthSettings`] field.
+fn flag(field: &str) -> &str {
+    match field {
+        "duration_s" => "duration",
+        "interval_s" => "interval",
+        "noise_deg" => "noise-deg",
+        "mean_speed_m_s" => "wind-speed",
+        "gust_m_s" => "gust-m-s",
+        "wander_deg" => "wander-deg",
+        other => other,
+    }
+}
 
 pub fn synth(args: &SynthArgs) -> Result<(), Failure> {
     let (name, text) = read_source(&args.config)?;
@@ -25,7 +47,21 @@ pub fn synth(args: &SynthArgs) -> Result<(), Failure> {
         seed: args.seed,
     };
     let record = synthesize(&model, &run, &settings).map_err(|e| match e {
-        aerostab_io::synth::SynthError::Simulation(s) => Failure::run(format!("{name}: {s}")),
+        SynthError::Setting {
+            field,
+            value,
+            allowed,
+        } => Failure::input(format!(
+            "--{} {value} is not allowed: it {allowed}",
+            flag(field)
+        )),
+        SynthError::Simulation(
+            s @ SimulationError::Integration(IntegrationError::TooManySteps { .. }),
+        ) => Failure::run(format!(
+            "{name}: {s}; a synthetic record's gusty wind takes about 8-40 steps a simulated \
+             second, so a shorter --duration is the usual remedy"
+        )),
+        SynthError::Simulation(s) => Failure::run(format!("{name}: {s}")),
         other => Failure::input(other.to_string()),
     })?;
     let s = &settings;

@@ -2,10 +2,24 @@
 //!
 //! The wind is horizontal, of speed v_w(t) and heading ψ_w(t), the heading
 //! measured in the same sense as the yaw ψ; the relative yaw (sideslip) is
-//! β = ψ − ψ_w. The paper's cases are a step: full speed from t = 0 at a fixed
-//! heading. A measured series (time, speed, heading) drives validation runs.
+//! β = ψ − ψ_w. A run is driven by a [`Wind`]:
+//!
+//! - steady ([`Wind::steady`], here): a step, full speed from t = 0 at a
+//!   fixed heading — the paper's cases;
+//! - a sampled series ([`measured`]: [`WindSeries`]), linearly
+//!   interpolated — a measured flight's wind, for validation runs.
+//!
+//! Models that make a wind history rather than read one live here too:
+//! [`synthetic`] ([`GustyWind`]), the gusts and heading wander of synthetic
+//! flight records; a model is sampled into a [`WindSeries`] to drive a run.
+
+pub mod measured;
+pub mod synthetic;
 
 use thiserror::Error;
+
+pub use measured::WindSeries;
+pub use synthetic::GustyWind;
 
 /// Wind speed and heading at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -85,11 +99,12 @@ impl Wind {
     pub fn sample_spacing_s(&self) -> Option<f64> {
         match self {
             Self::Steady { .. } => None,
-            Self::Series(s) => s.times_s.windows(2).map(|w| w[1] - w[0]).reduce(f64::min),
+            Self::Series(s) => s.closest_spacing_s(),
         }
     }
 }
 
+/// A wind speed is finite and ≥ 0.
 fn check_speed(speed_m_s: f64) -> Result<(), WindError> {
     if speed_m_s.is_finite() && speed_m_s >= 0.0 {
         Ok(())
@@ -98,123 +113,24 @@ fn check_speed(speed_m_s: f64) -> Result<(), WindError> {
     }
 }
 
-/// A measured wind: times, speeds and headings, linearly interpolated.
-/// Headings are unwrapped on construction so that a record crossing ±180°
-/// does not produce a spurious full turn.
-#[derive(Debug, Clone, PartialEq)]
-pub struct WindSeries {
-    times_s: Vec<f64>,
-    speeds_m_s: Vec<f64>,
-    headings_rad: Vec<f64>,
-}
-
-impl WindSeries {
-    /// # Errors
-    /// Fewer than two samples, columns of different length, times not strictly
-    /// increasing, a negative or non-finite speed, a non-finite heading.
-    pub fn new(
-        times_s: Vec<f64>,
-        speeds_m_s: Vec<f64>,
-        headings_rad: Vec<f64>,
-    ) -> Result<Self, WindError> {
-        if times_s.len() != speeds_m_s.len() || times_s.len() != headings_rad.len() {
-            return Err(WindError::LengthMismatch {
-                times: times_s.len(),
-                speeds: speeds_m_s.len(),
-                headings: headings_rad.len(),
-            });
-        }
-        if times_s.len() < 2 {
-            return Err(WindError::TooShort { len: times_s.len() });
-        }
-        for (index, w) in times_s.windows(2).enumerate() {
-            if !w[0].is_finite() || !w[1].is_finite() || w[1] <= w[0] {
-                return Err(WindError::NotIncreasing {
-                    index: index + 1,
-                    t_s: w[1],
-                    previous_s: w[0],
-                });
-            }
-        }
-        for &s in &speeds_m_s {
-            check_speed(s)?;
-        }
-        let mut unwrapped: Vec<f64> = Vec::with_capacity(headings_rad.len());
-        for &h in &headings_rad {
-            if !h.is_finite() {
-                return Err(WindError::BadHeading { heading_rad: h });
-            }
-            let value = match unwrapped.last() {
-                None => h,
-                Some(&prev) => {
-                    let tau = std::f64::consts::TAU;
-                    prev + (h - prev + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI
-                }
-            };
-            unwrapped.push(value);
-        }
-        Ok(Self {
-            times_s,
-            speeds_m_s,
-            headings_rad: unwrapped,
-        })
-    }
-
-    pub fn at(&self, t_s: f64) -> WindState {
-        let n = self.times_s.len();
-        let i = self.times_s.partition_point(|&ti| ti <= t_s);
-        if i == 0 || i == n {
-            let k = if i == 0 { 0 } else { n - 1 };
-            return WindState {
-                speed_m_s: self.speeds_m_s[k],
-                heading_rad: self.headings_rad[k],
-                heading_rate_rad_s: 0.0,
-            };
-        }
-        let (t0, t1) = (self.times_s[i - 1], self.times_s[i]);
-        let s = (t_s - t0) / (t1 - t0);
-        let lerp = |v: &[f64]| v[i - 1] + s * (v[i] - v[i - 1]);
-        WindState {
-            speed_m_s: lerp(&self.speeds_m_s),
-            heading_rad: lerp(&self.headings_rad),
-            heading_rate_rad_s: (self.headings_rad[i] - self.headings_rad[i - 1]) / (t1 - t0),
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn series_interpolates_linearly_and_unwraps_headings() {
-        // 179° then −179° is a 2° turn, not a 358° one.
-        let s = WindSeries::new(
-            vec![0.0, 10.0],
-            vec![4.0, 8.0],
-            vec![179f64.to_radians(), (-179f64).to_radians()],
-        )
-        .unwrap();
-        let w = s.at(5.0);
-        assert!((w.speed_m_s - 6.0).abs() < 1e-12);
-        assert!((w.heading_rad.to_degrees() - 180.0).abs() < 1e-9);
-        assert!((w.heading_rate_rad_s.to_degrees() - 0.2).abs() < 1e-9);
-        // Held beyond the ends.
-        assert_eq!(s.at(-1.0).speed_m_s, 4.0);
-        assert_eq!(s.at(20.0).speed_m_s, 8.0);
-    }
-
-    #[test]
-    fn bad_series_are_rejected_with_the_sample() {
-        let err = WindSeries::new(vec![0.0, 2.0, 2.0], vec![1.0; 3], vec![0.0; 3]).unwrap_err();
+    fn a_steady_wind_needs_a_speed_ge_0_and_a_finite_heading() {
+        assert!(Wind::steady(-1.0, 0.0).is_err());
+        assert!(Wind::steady(f64::NAN, 0.0).is_err());
+        assert!(Wind::steady(5.0, f64::INFINITY).is_err());
+        let w = Wind::steady(5.0, 0.5).unwrap();
         assert_eq!(
-            err,
-            WindError::NotIncreasing {
-                index: 2,
-                t_s: 2.0,
-                previous_s: 2.0
+            w.at(123.0),
+            WindState {
+                speed_m_s: 5.0,
+                heading_rad: 0.5,
+                heading_rate_rad_s: 0.0
             }
         );
-        assert!(Wind::steady(-1.0, 0.0).is_err());
+        assert_eq!(w.sample_spacing_s(), None);
     }
 }
