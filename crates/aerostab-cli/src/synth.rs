@@ -1,10 +1,12 @@
 //! `aerostab synth`: a synthetic flight record from the model.
 //!
-//! Refused up front, exit 2, before anything is simulated or written: a
-//! setting out of range ([`aerostab::synthetic_flight::check`]), among them
-//! `--duration` beyond a day (`MAX_DURATION_S`) and an `--interval` that
-//! would make more than `MAX_ROWS` (400 000) rows, which would otherwise run
-//! for minutes with no output and fail in the simulation.
+//! Refused up front, exit 2, before anything is simulated or written:
+//! - an `--out` that already exists (as `reproduce` refuses a folder that
+//!   holds files): a record is never overwritten;
+//! - a setting out of range ([`aerostab::synthetic_flight::check`]): among
+//!   them `--duration` beyond a day (`MAX_DURATION_S`) and an `--interval`
+//!   that would make more than `MAX_ROWS` (400 000) rows, which would
+//!   otherwise run for minutes with no output and fail in the simulation.
 
 use aerostab::Model;
 use aerostab::integrator::IntegrationError;
@@ -30,7 +32,24 @@ fn flag(field: &str) -> &str {
     }
 }
 
+/// Refuses an `--out` that exists (a file, a folder, anything): exit 2.
+fn refuse_existing(out: &std::path::Path) -> Result<(), Failure> {
+    match out.try_exists() {
+        Ok(false) => Ok(()),
+        Ok(true) => Err(Failure::input(format!(
+            "{} already exists; synth does not overwrite it: remove it, or choose another file \
+             with --out",
+            out.display()
+        ))),
+        Err(e) => Err(Failure::input(format!(
+            "cannot check whether {} exists: {e}",
+            out.display()
+        ))),
+    }
+}
+
 pub fn synth(args: &SynthArgs) -> Result<(), Failure> {
+    refuse_existing(&args.out)?;
     let (name, text) = read_source(&args.config)?;
     let config =
         load(&name, &text, &args.config.sets).map_err(|e| Failure::input(e.to_string()))?;
