@@ -261,7 +261,7 @@ impl ColumnMap {
     /// several, comma-separated).
     ///
     /// # Errors
-    /// An item that is not FIELD=COLUMN[:UNIT], an unknown field or unit.
+    /// An item that is not `FIELD=COLUMN[:UNIT]`, an unknown field or unit.
     pub fn parse(items: &[String]) -> Result<Self, RecordError> {
         let mut columns = FIELDS.map(|(f, c, u)| (c.to_owned(), unit_factor(f, u).unwrap_or(1.0)));
         for item in items.iter().flat_map(|s| s.split(',')) {

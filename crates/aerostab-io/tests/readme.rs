@@ -6,7 +6,8 @@ use aerostab::metrics::METRICS;
 /// The Markdown table the README shows, made from the library's table.
 fn metrics_table() -> String {
     let cell = |s: &str| s.replace('|', "\\|");
-    let mut t = String::from("| key | paper | unit | definition | absent when |\n|---|---|---|---|---|\n");
+    let mut t =
+        String::from("| key | paper | unit | definition | absent when |\n|---|---|---|---|---|\n");
     for m in &METRICS {
         t += &format!(
             "| `{}` | {} | {} | {} | {} |\n",
