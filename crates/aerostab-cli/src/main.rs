@@ -323,13 +323,14 @@ struct CompareArgs {
 struct SynthArgs {
     #[command(flatten)]
     config: ConfigArgs,
-    /// The record to write (CSV).
+    /// The record to write (CSV); it must not exist yet (synth never overwrites).
     #[arg(long, value_name = "FLIGHT.csv")]
     out: PathBuf,
-    /// Length of the record, s.
+    /// Length of the record, s (at most 86400: a record spans at most a day).
     #[arg(long, value_name = "S", default_value_t = 120.0)]
     duration: f64,
-    /// Mean sample spacing, s (each sample jittered by up to ±30 % of it).
+    /// Mean sample spacing, s (each sample jittered by up to ±30 % of it; at
+    /// most 400000 rows and at least 4 per record).
     #[arg(long, value_name = "S", default_value_t = 0.5)]
     interval: f64,
     /// Standard deviation of the Gaussian sensor noise on yaw and roll, deg.
