@@ -273,3 +273,27 @@ fn gaps_follow_the_stated_policy() {
     assert!((r.flight.yaw_rad[0] - 0.1).abs() < 1e-15);
     assert!((r.flight.wind.at(3.0).speed_m_s - 10.0).abs() < 1e-12);
 }
+
+#[test]
+fn identify_refuses_a_key_the_record_does_not_depend_on() {
+    // The run's duration is set by the record's span, so the attitude cannot
+    // change with run.duration_s: its Jacobian column is exactly zero and its
+    // standard error would be infinite (the correlations NaN).
+    let record = read_default(&synth_text_every(&[], 30.0, 1.0, 0.0, 3)).unwrap();
+    let loaded = load("preset paper", preset::PAPER, &[]).unwrap();
+    let setup = Setup {
+        loaded: &loaded,
+        text: preset::PAPER,
+        sets: &[],
+    };
+    let free = [FreeKey {
+        key: "run.duration_s".parse().unwrap(),
+        lo: f64::NEG_INFINITY,
+        hi: f64::INFINITY,
+    }];
+    let err = identify(&setup, &free, &record.flight, &Settings::default()).unwrap_err();
+    assert!(
+        matches!(&err, aerostab_io::identify::IdentifyError::NoEffect { key } if key == "run.duration_s"),
+        "{err}"
+    );
+}
