@@ -4,7 +4,7 @@
 use aerostab::identification::Settings;
 use aerostab_io::identify::{FreeKey, IdentifyError, Setup, identify as run_identify};
 use aerostab_io::output::write_atomic;
-use aerostab_io::study::Bounds;
+use aerostab_io::sweep::Bounds;
 use aerostab_io::{KeyPathError, load};
 use serde_json::json;
 

@@ -18,7 +18,7 @@ use aerostab_io::objective::Objective;
 use aerostab_io::optimize::optimize;
 use aerostab_io::output::{timeseries_csv, write_atomic};
 use aerostab_io::preset;
-use aerostab_io::study::{Axis, Bounds, Combine, Plan, StudyOptions, run_study};
+use aerostab_io::sweep::{Axis, Bounds, Combine, Plan, SweepOptions, run_sweep};
 use serde_json::json;
 
 use crate::plot::{study_figures, write_figure};
@@ -64,14 +64,14 @@ fn run_paper_study(
     )
     .map_err(|e| Failure::run(e.to_string()))?;
     let runner = Runner::new(setup.clone(), vec![design.key.parse()?], true);
-    let options = StudyOptions {
+    let options = SweepOptions {
         out_dir: &dir,
         threads,
         resume: false,
         fingerprint: setup.fingerprint(),
         cancel: None,
     };
-    run_study(&plan, &runner, &options, &|_| {}).map_err(|e| Failure::run(e.to_string()))?;
+    run_sweep(&plan, &runner, &options, &|_| {}).map_err(|e| Failure::run(e.to_string()))?;
     let outcomes = runner.into_outcomes();
     study_figures(
         &dir,
@@ -122,7 +122,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<(), Failure> {
     if let Some(n) = args.threads {
         // The global pool serves the direct runs; the study engine makes its own.
         let _ = rayon::ThreadPoolBuilder::new()
-            .num_threads(aerostab_io::study::worker_threads(Some(n)))
+            .num_threads(aerostab_io::sweep::worker_threads(Some(n)))
             .build_global();
     }
     let setup = CaseSetup::new("preset paper", preset::PAPER, &[])?.with_origin("reproduce");

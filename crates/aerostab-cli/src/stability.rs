@@ -5,7 +5,7 @@ use std::path::Path;
 
 use aerostab::Model;
 use aerostab::stability::{Analysis, Mode, analyse, find_crossing, nonlinear_check, step_check};
-use aerostab_io::study::{Axis, Bounds};
+use aerostab_io::sweep::{Axis, Bounds};
 use aerostab_io::{KeyPath, LoadedConfig, load};
 use serde_json::{Value, json};
 

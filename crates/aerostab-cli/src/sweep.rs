@@ -9,8 +9,8 @@ use aerostab::optimum::OptimumError;
 use aerostab_io::case::{CaseError, CaseOutcome, CaseSetup, columns, key_paths};
 use aerostab_io::objective::Objective;
 use aerostab_io::optimize::{OptimizeError, optimize as optimize_keys};
-use aerostab_io::study::{
-    Axis, Bounds, CaseFailure, CaseRunner, Combine, Plan, Progress, StudyOptions, run_study,
+use aerostab_io::sweep::{
+    Axis, Bounds, CaseFailure, CaseRunner, Combine, Plan, Progress, SweepOptions, run_sweep,
 };
 use aerostab_io::{ConfigError, KeyPath};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -133,14 +133,14 @@ pub fn sweep(args: &SweepArgs) -> Result<(), Failure> {
     let figures = keys.len() == 1 && plan.len() <= FIGURE_CASES;
     let runner = Runner::new(setup.clone(), keys.clone(), figures);
     let bar = progress_bar(plan.len() as u64);
-    let options = StudyOptions {
+    let options = SweepOptions {
         out_dir: &out,
         threads: args.threads,
         resume: args.resume,
         fingerprint: setup.fingerprint(),
         cancel: None,
     };
-    let summary = run_study(&plan, &runner, &options, &|p: Progress| {
+    let summary = run_sweep(&plan, &runner, &options, &|p: Progress| {
         bar.set_position((p.done + p.skipped) as u64)
     })
     .map_err(|e| Failure::run(e.to_string()))?;

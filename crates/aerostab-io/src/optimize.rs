@@ -10,7 +10,7 @@ use crate::case::{CaseOutcome, CaseSetup, key_paths};
 use crate::keys::KeyPathError;
 use crate::objective::Objective;
 use crate::source::ConfigError;
-use crate::study::Bounds;
+use crate::sweep::Bounds;
 
 /// Iterations of the refinement after the scan.
 const MAX_ITERATIONS: u64 = 200;

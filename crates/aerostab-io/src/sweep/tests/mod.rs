@@ -11,7 +11,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Duration;
 
 use super::{
-    CaseFailure, CaseRunner, Combine, Plan, Progress, StudyError, StudyOptions, StudySummary,
+    CaseFailure, CaseRunner, Combine, Plan, Progress, SweepError, SweepOptions, SweepSummary,
 };
 
 /// f(x, y) = x² + y, plus `sqrt_y` (absent when y < 0) and `inv_x` (= 1/x,
@@ -88,8 +88,8 @@ pub(super) fn big_plan(nx: usize, ny: usize) -> Plan {
     ])
 }
 
-pub(super) fn opts<'a>(dir: &'a Path, threads: usize) -> StudyOptions<'a> {
-    StudyOptions {
+pub(super) fn opts<'a>(dir: &'a Path, threads: usize) -> SweepOptions<'a> {
+    SweepOptions {
         out_dir: dir,
         threads: Some(threads),
         resume: false,
@@ -103,9 +103,9 @@ pub(super) fn quiet(_: Progress) {}
 pub(super) fn run(
     plan: &Plan,
     runner: &dyn CaseRunner,
-    opts: &StudyOptions,
-) -> Result<StudySummary, StudyError> {
-    super::run_study(plan, runner, opts, &quiet)
+    opts: &SweepOptions,
+) -> Result<SweepSummary, SweepError> {
+    super::run_sweep(plan, runner, opts, &quiet)
 }
 
 pub(super) fn read(path: &Path) -> Vec<u8> {

@@ -5,9 +5,9 @@ use std::path::Path;
 use std::sync::Mutex;
 use std::sync::atomic::AtomicBool;
 
-use crate::study::{
-    CSV_FILE, CaseFailure, Combine, MANIFEST_FILE, PARQUET_FILE, Plan, Progress, StudyError,
-    run_study,
+use crate::sweep::{
+    CSV_FILE, CaseFailure, Combine, MANIFEST_FILE, PARQUET_FILE, Plan, Progress, SweepError,
+    run_sweep,
 };
 
 use super::{Toy, big_plan, opts, plan, read, run, small_plan};
@@ -59,7 +59,7 @@ fn kill_and_resume_gives_identical_files() {
     let dir = tmp.path();
 
     let flag = AtomicBool::new(false);
-    let first = super::super::StudyOptions {
+    let first = super::super::SweepOptions {
         cancel: Some(&flag),
         ..opts(dir, 2)
     };
@@ -73,7 +73,7 @@ fn kill_and_resume_gives_identical_files() {
     assert_eq!(kept, s.ran - 1);
 
     let flag = AtomicBool::new(false);
-    let second = super::super::StudyOptions {
+    let second = super::super::SweepOptions {
         resume: true,
         cancel: Some(&flag),
         ..opts(dir, 1)
@@ -87,13 +87,13 @@ fn kill_and_resume_gives_identical_files() {
         "second stop in row group 2: {kept}"
     );
 
-    let resume = super::super::StudyOptions {
+    let resume = super::super::SweepOptions {
         resume: true,
         ..opts(dir, 2)
     };
     let seen = Mutex::new(Vec::new());
     let record = |pr: Progress| seen.lock().unwrap().push(pr);
-    let s = run_study(&p, &Toy::new(), &resume, &record).unwrap();
+    let s = run_sweep(&p, &Toy::new(), &resume, &record).unwrap();
     assert!(!s.interrupted);
     assert_eq!((s.skipped, s.ran, s.total), (kept, 20_000 - kept, 20_000));
     let seen = seen.into_inner().unwrap();
@@ -116,7 +116,7 @@ fn resume_from_torn_header_or_missing_partials() {
         let s = run(
             &p,
             &Toy::new(),
-            &super::super::StudyOptions {
+            &super::super::SweepOptions {
                 cancel: Some(&stop),
                 ..opts(dir, 1)
             },
@@ -132,7 +132,7 @@ fn resume_from_torn_header_or_missing_partials() {
         let s = run(
             &p,
             &Toy::new(),
-            &super::super::StudyOptions {
+            &super::super::SweepOptions {
                 resume: true,
                 ..opts(dir, 2)
             },
@@ -150,7 +150,7 @@ fn resume_finished_is_a_no_op() {
     let p = small_plan();
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("new");
-    let resume = super::super::StudyOptions {
+    let resume = super::super::SweepOptions {
         resume: true,
         ..opts(&dir, 2)
     };
@@ -180,7 +180,7 @@ fn refuses_to_overwrite_without_resume() {
     assert!(
         matches!(
             e,
-            StudyError::Exists {
+            SweepError::Exists {
                 state: "finished",
                 ..
             }
@@ -200,7 +200,7 @@ fn refuses_to_overwrite_without_resume() {
     run(
         &p,
         &Toy::new(),
-        &super::super::StudyOptions {
+        &super::super::SweepOptions {
             cancel: Some(&stop),
             ..opts(dir, 1)
         },
@@ -223,13 +223,13 @@ fn manifest_mismatch_names_the_difference() {
     run(
         &p,
         &Toy::new(),
-        &super::super::StudyOptions {
+        &super::super::SweepOptions {
             cancel: Some(&stop),
             ..opts(dir, 1)
         },
     )
     .unwrap();
-    let resume = |fp: &str| super::super::StudyOptions {
+    let resume = |fp: &str| super::super::SweepOptions {
         resume: true,
         fingerprint: fp.to_string(),
         ..opts(dir, 1)
@@ -257,7 +257,7 @@ fn manifest_mismatch_names_the_difference() {
     );
 
     struct Other;
-    impl crate::study::CaseRunner for Other {
+    impl crate::sweep::CaseRunner for Other {
         fn columns(&self) -> Vec<String> {
             vec!["f".into()]
         }
@@ -295,7 +295,7 @@ fn tear_inside_the_error_message_is_dropped() {
     let s = run(
         &p,
         &toy,
-        &super::super::StudyOptions {
+        &super::super::SweepOptions {
             resume: true,
             ..opts(dir, 2)
         },

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::{Combine, MANIFEST_FILE, Plan, ROW_GROUP_ROWS, StudyError};
+use super::{Combine, MANIFEST_FILE, Plan, ROW_GROUP_ROWS, SweepError};
 
 /// The format tag written into every manifest.
 pub const MANIFEST_FORMAT: &str = "aerostab-study/1";
@@ -128,11 +128,11 @@ impl Manifest {
     }
 
     /// Writes `dir/study.json` atomically (temporary file, then rename).
-    pub fn write(&self, dir: &Path) -> Result<(), StudyError> {
+    pub fn write(&self, dir: &Path) -> Result<(), SweepError> {
         let path = dir.join(MANIFEST_FILE);
         let io = |action: &'static str| {
             let path = path.clone();
-            move |source| StudyError::Io {
+            move |source| SweepError::Io {
                 action,
                 path,
                 source,
@@ -154,14 +154,14 @@ impl Manifest {
 }
 
 /// Reads `dir/study.json`.
-pub fn read_manifest(dir: &Path) -> Result<Manifest, StudyError> {
+pub fn read_manifest(dir: &Path) -> Result<Manifest, SweepError> {
     let path = dir.join(MANIFEST_FILE);
-    let text = fs::read_to_string(&path).map_err(|source| StudyError::Io {
+    let text = fs::read_to_string(&path).map_err(|source| SweepError::Io {
         action: "reading",
         path: path.clone(),
         source,
     })?;
-    serde_json::from_str(&text).map_err(|e| StudyError::Format {
+    serde_json::from_str(&text).map_err(|e| SweepError::Format {
         path,
         msg: format!("not a study manifest: {e}"),
     })

@@ -1,6 +1,6 @@
 //! Case enumeration: grid order, zip, and plan errors.
 
-use crate::study::{Axis, Combine, Plan, StudyError};
+use crate::sweep::{Axis, Combine, Plan, SweepError};
 
 use super::plan;
 
@@ -61,7 +61,7 @@ fn zip_pairs_values_and_checks_lengths() {
 fn plan_errors() {
     assert!(matches!(
         Plan::new(vec![], Combine::Grid),
-        Err(StudyError::Plan(_))
+        Err(SweepError::Plan(_))
     ));
     let e = Plan::from_args(&["x=1", "x=2"], Combine::Grid).unwrap_err();
     assert!(
@@ -74,7 +74,7 @@ fn plan_errors() {
         vec![axis("a"), axis("b"), axis("c"), axis("d")],
         Combine::Grid,
     );
-    assert!(matches!(e, Err(StudyError::Plan(m)) if m.contains("too many")));
+    assert!(matches!(e, Err(SweepError::Plan(m)) if m.contains("too many")));
     assert_eq!("zip".parse::<Combine>().unwrap(), Combine::Zip);
     assert!("cartesian".parse::<Combine>().is_err());
 }

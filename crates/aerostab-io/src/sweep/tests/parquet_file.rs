@@ -8,7 +8,7 @@ use arrow_array::types::{Float64Type, UInt64Type};
 use arrow_schema::DataType;
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 
-use crate::study::{CaseStatus, PARQUET_FILE, ROW_GROUP_ROWS, read_study};
+use crate::sweep::{CaseStatus, PARQUET_FILE, ROW_GROUP_ROWS, read_study};
 
 use super::{Toy, opts, plan, run};
 

@@ -7,15 +7,15 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use rayon::prelude::*;
 
-use super::folder::{Paths, State, io_err, recover, scan_rows, state};
+use super::resume::{Paths, State, io_err, recover, scan_rows, state};
 use super::sink::{CsvSink, Outcome, ParquetSink, header};
 use super::{
-    CHUNK_CASES, CSV_FILE, CaseRunner, Manifest, PARQUET_FILE, Plan, StudyError, read_manifest,
+    CHUNK_CASES, CSV_FILE, CaseRunner, Manifest, PARQUET_FILE, Plan, SweepError, read_manifest,
 };
 
 /// How and where to run a study.
 #[derive(Debug, Clone)]
-pub struct StudyOptions<'a> {
+pub struct SweepOptions<'a> {
     /// The output folder (created when missing).
     pub out_dir: &'a Path,
     /// Worker threads; `None` (or `Some(0)`) uses all cores. More threads
@@ -30,10 +30,10 @@ pub struct StudyOptions<'a> {
     pub cancel: Option<&'a AtomicBool>,
 }
 
-impl<'a> StudyOptions<'a> {
+impl<'a> SweepOptions<'a> {
     /// A fresh study in `out_dir` on all cores, empty fingerprint, no cancel flag.
-    pub fn new(out_dir: &'a Path) -> StudyOptions<'a> {
-        StudyOptions {
+    pub fn new(out_dir: &'a Path) -> SweepOptions<'a> {
+        SweepOptions {
             out_dir,
             threads: None,
             resume: false,
@@ -55,9 +55,9 @@ pub struct Progress {
     pub skipped: usize,
 }
 
-/// What a call of [`run_study`] did.
+/// What a call of [`run_sweep`] did.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct StudySummary {
+pub struct SweepSummary {
     pub total: usize,
     /// Cases run by this call.
     pub ran: usize,
@@ -75,7 +75,7 @@ pub struct StudySummary {
 }
 
 /// Header names must be unique and not empty; `case`, `status` and `error` are taken.
-fn check_columns(keys: &[String], columns: &[String]) -> Result<(), StudyError> {
+fn check_columns(keys: &[String], columns: &[String]) -> Result<(), SweepError> {
     for (i, c) in columns.iter().enumerate() {
         let why = if c.is_empty() {
             "is empty"
@@ -88,13 +88,13 @@ fn check_columns(keys: &[String], columns: &[String]) -> Result<(), StudyError> 
         } else {
             continue;
         };
-        return Err(StudyError::Columns(format!("column `{c}` {why}")));
+        return Err(SweepError::Columns(format!("column `{c}` {why}")));
     }
     if let Some(k) = keys
         .iter()
         .find(|k| ["case", "status", "error"].contains(&k.as_str()))
     {
-        return Err(StudyError::Columns(format!(
+        return Err(SweepError::Columns(format!(
             "varied key `{k}` is a reserved column name"
         )));
     }
@@ -143,12 +143,12 @@ fn run_case(
 
 /// Runs every case of `plan` not yet in `opts.out_dir`, in parallel, writing
 /// one row per case to `cases.csv` and `cases.parquet` (see the module docs).
-pub fn run_study(
+pub fn run_sweep(
     plan: &Plan,
     runner: &dyn CaseRunner,
-    opts: &StudyOptions,
+    opts: &SweepOptions,
     progress: &(dyn Fn(Progress) + Sync),
-) -> Result<StudySummary, StudyError> {
+) -> Result<SweepSummary, SweepError> {
     let keys = plan.keys();
     let columns = runner.columns();
     check_columns(&keys, &columns)?;
@@ -160,7 +160,7 @@ pub fn run_study(
     let state = state(&p)?;
     if state != State::Empty {
         if !opts.resume {
-            return Err(StudyError::Exists {
+            return Err(SweepError::Exists {
                 dir: p.dir,
                 state: if state == State::Partial {
                     "partial"
@@ -171,7 +171,7 @@ pub fn run_study(
         }
         let differences = read_manifest(&p.dir)?.differences(&manifest);
         if !differences.is_empty() {
-            return Err(StudyError::Mismatch {
+            return Err(SweepError::Mismatch {
                 dir: p.dir,
                 differences,
             });
@@ -183,7 +183,7 @@ pub fn run_study(
         } else {
             (p.csv.clone(), p.parquet.clone())
         };
-        StudySummary {
+        SweepSummary {
             total,
             ran,
             skipped,
@@ -195,7 +195,7 @@ pub fn run_study(
     };
     match state {
         State::Broken => {
-            return Err(StudyError::Format {
+            return Err(SweepError::Format {
                 path: p.dir.clone(),
                 msg: format!(
                     "holds only one of {CSV_FILE} and {PARQUET_FILE}; cannot resume, \
@@ -209,7 +209,7 @@ pub fn run_study(
                 .len();
             let scan = scan_rows(&p.csv, limit, &header, plan, &mut |_| Ok(()))?;
             if scan.rows != total {
-                return Err(StudyError::Format {
+                return Err(SweepError::Format {
                     path: p.csv.clone(),
                     msg: format!("holds {} good rows of {total}", scan.rows),
                 });
@@ -228,7 +228,7 @@ pub fn run_study(
         .num_threads(worker_threads(opts.threads))
         .thread_name(|i| format!("study-{i}"))
         .build()
-        .map_err(|e| StudyError::Pool(e.to_string()))?;
+        .map_err(|e| SweepError::Pool(e.to_string()))?;
     let (mut csv, mut pq, skipped, mut failed) = if state == State::Empty {
         manifest.write(&p.dir)?;
         let file = File::create(&p.csv_partial).map_err(io_err("creating", &p.csv_partial))?;

@@ -5,7 +5,7 @@ use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
-use super::{Axis, StudyError};
+use super::{Axis, SweepError};
 
 /// How the axes combine into cases.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -28,13 +28,13 @@ impl fmt::Display for Combine {
 }
 
 impl FromStr for Combine {
-    type Err = StudyError;
+    type Err = SweepError;
 
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s.trim() {
             "grid" => Ok(Combine::Grid),
             "zip" => Ok(Combine::Zip),
-            other => Err(StudyError::Plan(format!(
+            other => Err(SweepError::Plan(format!(
                 "unknown combine mode `{other}`; expected `grid` or `zip`"
             ))),
         }
@@ -55,15 +55,15 @@ pub struct Plan {
 impl Plan {
     /// Builds a plan. Errors when there is no axis, a key is varied twice,
     /// `zip` axes differ in length, or a grid has more than `usize::MAX` cases.
-    pub fn new(axes: Vec<Axis>, combine: Combine) -> Result<Plan, StudyError> {
+    pub fn new(axes: Vec<Axis>, combine: Combine) -> Result<Plan, SweepError> {
         if axes.is_empty() {
-            return Err(StudyError::Plan(
+            return Err(SweepError::Plan(
                 "no axis; give at least one `--vary KEY=SPEC`".to_string(),
             ));
         }
         for (i, a) in axes.iter().enumerate() {
             if axes[..i].iter().any(|b| b.key() == a.key()) {
-                return Err(StudyError::Plan(format!(
+                return Err(SweepError::Plan(format!(
                     "key `{}` is varied more than once",
                     a.key()
                 )));
@@ -78,7 +78,7 @@ impl Plan {
                         .map(|a| format!("{}: {}", a.key(), a.len()))
                         .collect::<Vec<_>>()
                         .join(", ");
-                    return Err(StudyError::Plan(format!(
+                    return Err(SweepError::Plan(format!(
                         "zip needs all axes to have the same number of values, got {lengths}"
                     )));
                 }
@@ -90,7 +90,7 @@ impl Plan {
                 for (k, a) in axes.iter().enumerate().rev() {
                     strides[k] = len;
                     len = len.checked_mul(a.len()).ok_or_else(|| {
-                        StudyError::Plan("the grid has too many cases to count".to_string())
+                        SweepError::Plan("the grid has too many cases to count".to_string())
                     })?;
                 }
                 (len, strides)
@@ -105,7 +105,7 @@ impl Plan {
     }
 
     /// Parses `--vary` arguments (`KEY=SPEC` each) and builds the plan.
-    pub fn from_args<S: AsRef<str>>(args: &[S], combine: Combine) -> Result<Plan, StudyError> {
+    pub fn from_args<S: AsRef<str>>(args: &[S], combine: Combine) -> Result<Plan, SweepError> {
         let axes = args
             .iter()
             .map(|a| Axis::parse(a.as_ref()))

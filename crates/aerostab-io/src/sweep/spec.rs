@@ -1,6 +1,6 @@
 //! Parsing of `--vary KEY=SPEC` arguments into axes of values.
 
-use super::{MAX_AXIS_VALUES, StudyError};
+use super::{MAX_AXIS_VALUES, SweepError};
 
 /// What a SPEC may be, quoted in every parse error.
 const ALLOWED: &str = "expected a list `v1,v2,...`, a range `a:b:step` or `linspace(a,b,n)`";
@@ -16,13 +16,13 @@ pub struct Axis {
 impl Axis {
     /// Parses one `--vary` argument `KEY=SPEC`, e.g. `tether.length_m=100:500:50`,
     /// `payload.position_m[0]=-1,-2,-3` or `wind.speed_mps=linspace(2,20,10)`.
-    pub fn parse(arg: &str) -> Result<Axis, StudyError> {
+    pub fn parse(arg: &str) -> Result<Axis, SweepError> {
         Self::parse_as("--vary", arg)
     }
 
     /// As [`Axis::parse`], for the option `flag` (`--locus`, …) in messages.
-    pub fn parse_as(flag: &str, arg: &str) -> Result<Axis, StudyError> {
-        let err = |msg: String| StudyError::Vary {
+    pub fn parse_as(flag: &str, arg: &str) -> Result<Axis, SweepError> {
+        let err = |msg: String| SweepError::Vary {
             flag: flag.to_owned(),
             arg: arg.to_string(),
             msg,
@@ -43,13 +43,13 @@ impl Axis {
     }
 
     /// An axis from explicit values (at least one, all finite).
-    pub fn new(key: &str, values: Vec<f64>) -> Result<Axis, StudyError> {
+    pub fn new(key: &str, values: Vec<f64>) -> Result<Axis, SweepError> {
         let spec = values
             .iter()
             .map(|v| format!("{v}"))
             .collect::<Vec<_>>()
             .join(",");
-        let err = |msg: String| StudyError::Vary {
+        let err = |msg: String| SweepError::Vary {
             flag: "--vary".to_owned(),
             arg: format!("{key}={spec}"),
             msg,
@@ -113,8 +113,8 @@ impl Bounds {
     /// # Errors
     /// No `=` or `:`, a malformed key, a bound that is not a finite number,
     /// MIN ≥ MAX: each says what is allowed.
-    pub fn parse(flag: &str, arg: &str) -> Result<Bounds, StudyError> {
-        let err = |msg: String| StudyError::Vary {
+    pub fn parse(flag: &str, arg: &str) -> Result<Bounds, SweepError> {
+        let err = |msg: String| SweepError::Vary {
             flag: flag.to_owned(),
             arg: arg.to_string(),
             msg,

@@ -6,7 +6,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use aerostab_io::KeyPath;
 use aerostab_io::case::{CaseSetup, columns, key_paths};
 use aerostab_io::preset;
-use aerostab_io::study::{Axis, CaseFailure, CaseRunner, Combine, Plan, StudyOptions, run_study};
+use aerostab_io::sweep::{Axis, CaseFailure, CaseRunner, Combine, Plan, SweepOptions, run_sweep};
 
 struct Runner<'a> {
     setup: CaseSetup,
@@ -61,14 +61,14 @@ fn killed_and_resumed_study_is_byte_identical() {
         cancel,
         calls: AtomicUsize::new(0),
     };
-    let options = |out, cancel, resume| StudyOptions {
+    let options = |out, cancel, resume| SweepOptions {
         out_dir: out,
         threads: Some(2),
         resume,
         fingerprint: setup.fingerprint(),
         cancel,
     };
-    run_study(
+    run_sweep(
         &plan(),
         &runner(None),
         &options(&whole, None, false),
@@ -78,7 +78,7 @@ fn killed_and_resumed_study_is_byte_identical() {
     // "Kill" during the first chunk (the flag stops the study after it), and
     // tear the last line of the partial CSV as an interrupted write would.
     let flag = AtomicBool::new(false);
-    let first = run_study(
+    let first = run_sweep(
         &plan(),
         &runner(Some((&flag, 100))),
         &options(&parts, Some(&flag), false),
@@ -89,7 +89,7 @@ fn killed_and_resumed_study_is_byte_identical() {
     let partial = parts.join("cases.csv.partial");
     let text = std::fs::read(&partial).unwrap();
     std::fs::write(&partial, &text[..text.len() - 25]).unwrap();
-    let resumed = run_study(
+    let resumed = run_sweep(
         &plan(),
         &runner(None),
         &options(&parts, None, true),

@@ -1,6 +1,6 @@
 //! `--vary KEY=SPEC` parsing.
 
-use crate::study::{Axis, StudyError, parse_values};
+use crate::sweep::{Axis, SweepError, parse_values};
 
 fn values(spec: &str) -> Vec<f64> {
     parse_values(spec).unwrap_or_else(|e| panic!("`{spec}`: {e}"))
@@ -8,7 +8,7 @@ fn values(spec: &str) -> Vec<f64> {
 
 fn vary_err(arg: &str) -> String {
     match Axis::parse(arg) {
-        Err(e @ StudyError::Vary { .. }) => e.to_string(),
+        Err(e @ SweepError::Vary { .. }) => e.to_string(),
         other => panic!("`{arg}`: expected a --vary error, got {other:?}"),
     }
 }

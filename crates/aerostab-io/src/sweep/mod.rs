@@ -1,10 +1,10 @@
-//! Parameter sweeps ("studies"): one simulation per case over a grid (or zip)
+//! The sweep engine: one simulation per case over a grid (or zip)
 //! of values of configuration keys, run in parallel, one row per case streamed
 //! to `cases.csv` and `cases.parquet` in an output folder.
 //!
 //! - [`Axis::parse`] reads `--vary KEY=SPEC`; [`Plan`] combines axes and
 //!   computes case `i` from its index ([`Plan::values`]), nothing is stored.
-//! - [`run_study`] runs the cases in chunks of [`CHUNK_CASES`] on a dedicated
+//! - [`run_sweep`] runs the cases in chunks of [`CHUNK_CASES`] on a dedicated
 //!   rayon pool, collects each chunk in case order and appends it to both
 //!   files, so the files are byte-identical for any thread count. Parquet row
 //!   groups hold [`ROW_GROUP_ROWS`] rows counted from case 0.
@@ -22,9 +22,9 @@
 //!
 //! This module depends on nothing else in its crate.
 
-mod folder;
 mod manifest;
 mod plan;
+mod resume;
 mod run;
 mod sink;
 mod spec;
@@ -35,7 +35,7 @@ use std::path::PathBuf;
 
 pub use manifest::{MANIFEST_FORMAT, Manifest, ManifestAxis, read_manifest};
 pub use plan::{Combine, Plan};
-pub use run::{Progress, StudyOptions, StudySummary, run_study, worker_threads};
+pub use run::{Progress, SweepOptions, SweepSummary, run_sweep, worker_threads};
 pub use sink::{CaseStatus, CsvTable, Row, read_csv_rows, read_study};
 pub use spec::{Axis, Bounds, parse_values};
 
@@ -72,7 +72,7 @@ pub type CaseFailure = Box<dyn std::error::Error + Send + Sync>;
 
 /// Everything that can go wrong in a study.
 #[derive(Debug, thiserror::Error)]
-pub enum StudyError {
+pub enum SweepError {
     /// A `--vary` (or `--locus`, `--boundary`, `--bounds`) argument is
     /// malformed; says what is allowed.
     #[error("invalid {flag} `{arg}`: {msg}")]

@@ -13,7 +13,7 @@ use parquet::arrow::ArrowWriter;
 use parquet::basic::Compression;
 use parquet::file::properties::WriterProperties;
 
-use super::{CSV_FILE, ROW_GROUP_ROWS, StudyError, read_manifest};
+use super::{CSV_FILE, ROW_GROUP_ROWS, SweepError, read_manifest};
 
 /// The result of one case: one value per runner column, or an error message.
 pub(super) type Outcome = Result<Vec<Option<f64>>, String>;
@@ -109,18 +109,18 @@ impl CsvSink {
         }
     }
 
-    fn csv_err(&self, source: csv::Error) -> StudyError {
-        StudyError::Csv {
+    fn csv_err(&self, source: csv::Error) -> SweepError {
+        SweepError::Csv {
             path: self.path.clone(),
             source,
         }
     }
 
-    pub(super) fn write_header(&mut self, header: &[String]) -> Result<(), StudyError> {
+    pub(super) fn write_header(&mut self, header: &[String]) -> Result<(), SweepError> {
         self.w.write_record(header).map_err(|e| self.csv_err(e))
     }
 
-    fn float(&mut self, v: Option<f64>) -> Result<(), StudyError> {
+    fn float(&mut self, v: Option<f64>) -> Result<(), SweepError> {
         self.field.clear();
         if let Some(v) = v {
             write!(self.field, "{v}").expect("formatting into a String");
@@ -129,7 +129,7 @@ impl CsvSink {
         r.map_err(|e| self.csv_err(e))
     }
 
-    fn text(&mut self, s: &str) -> Result<(), StudyError> {
+    fn text(&mut self, s: &str) -> Result<(), SweepError> {
         self.w.write_field(s).map_err(|e| self.csv_err(e))
     }
 
@@ -139,7 +139,7 @@ impl CsvSink {
         inputs: &[f64],
         outcome: &Outcome,
         n_values: usize,
-    ) -> Result<(), StudyError> {
+    ) -> Result<(), SweepError> {
         self.field.clear();
         write!(self.field, "{case}").expect("formatting into a String");
         let r = self.w.write_field(&self.field);
@@ -168,8 +168,8 @@ impl CsvSink {
             .map_err(|e| self.csv_err(e))
     }
 
-    pub(super) fn flush(&mut self) -> Result<(), StudyError> {
-        self.w.flush().map_err(|source| StudyError::Io {
+    pub(super) fn flush(&mut self) -> Result<(), SweepError> {
+        self.w.flush().map_err(|source| SweepError::Io {
             action: "writing",
             path: self.path.clone(),
             source,
@@ -177,15 +177,15 @@ impl CsvSink {
     }
 
     /// Flushes and syncs the file to disk.
-    pub(super) fn finish(mut self) -> Result<(), StudyError> {
+    pub(super) fn finish(mut self) -> Result<(), SweepError> {
         self.flush()?;
         let path = self.path.clone();
-        let file = self.w.into_inner().map_err(|e| StudyError::Io {
+        let file = self.w.into_inner().map_err(|e| SweepError::Io {
             action: "writing",
             path: path.clone(),
             source: e.into_error(),
         })?;
-        file.sync_all().map_err(|source| StudyError::Io {
+        file.sync_all().map_err(|source| SweepError::Io {
             action: "syncing",
             path,
             source,
@@ -214,7 +214,7 @@ impl ParquetSink {
         path: &Path,
         keys: &[String],
         columns: &[String],
-    ) -> Result<ParquetSink, StudyError> {
+    ) -> Result<ParquetSink, SweepError> {
         let mut fields = vec![Field::new("case", DataType::UInt64, false)];
         fields.extend(keys.iter().map(|k| Field::new(k, DataType::Float64, false)));
         fields.extend(
@@ -231,7 +231,7 @@ impl ParquetSink {
             .set_max_row_group_bytes(None)
             .build();
         let writer = ArrowWriter::try_new(file, schema.clone(), Some(props)).map_err(|source| {
-            StudyError::Parquet {
+            SweepError::Parquet {
                 path: path.to_path_buf(),
                 source,
             }
@@ -250,8 +250,8 @@ impl ParquetSink {
         })
     }
 
-    fn parquet_err(&self, source: parquet::errors::ParquetError) -> StudyError {
-        StudyError::Parquet {
+    fn parquet_err(&self, source: parquet::errors::ParquetError) -> SweepError {
+        SweepError::Parquet {
             path: self.path.clone(),
             source,
         }
@@ -262,7 +262,7 @@ impl ParquetSink {
         case: usize,
         inputs: &[f64],
         outcome: &Outcome,
-    ) -> Result<(), StudyError> {
+    ) -> Result<(), SweepError> {
         self.case.append_value(case as u64);
         for (b, &v) in self.inputs.iter_mut().zip(inputs) {
             b.append_value(v);
@@ -290,7 +290,7 @@ impl ParquetSink {
         Ok(())
     }
 
-    fn flush_group(&mut self) -> Result<(), StudyError> {
+    fn flush_group(&mut self) -> Result<(), SweepError> {
         if self.buffered == 0 {
             return Ok(());
         }
@@ -304,7 +304,7 @@ impl ParquetSink {
         arrays.push(Arc::new(self.status.finish()));
         arrays.push(Arc::new(self.error.finish()));
         let batch =
-            RecordBatch::try_new(self.schema.clone(), arrays).map_err(|e| StudyError::Format {
+            RecordBatch::try_new(self.schema.clone(), arrays).map_err(|e| SweepError::Format {
                 path: self.path.clone(),
                 msg: format!("building a row group: {e}"),
             })?;
@@ -314,17 +314,17 @@ impl ParquetSink {
     }
 
     /// Writes the last row group and the footer, and syncs the file to disk.
-    pub(super) fn finish(mut self) -> Result<(), StudyError> {
+    pub(super) fn finish(mut self) -> Result<(), SweepError> {
         self.flush_group()?;
         let path = self.path.clone();
         let file = self
             .writer
             .into_inner()
-            .map_err(|source| StudyError::Parquet {
+            .map_err(|source| SweepError::Parquet {
                 path: path.clone(),
                 source,
             })?;
-        file.sync_all().map_err(|source| StudyError::Io {
+        file.sync_all().map_err(|source| SweepError::Io {
             action: "syncing",
             path,
             source,
@@ -391,16 +391,16 @@ pub(super) fn parse_record(
 
 /// Reads a study's CSV file (finished or partial) with `n_inputs` input
 /// columns after `case`. A partial file's torn last line is an error here.
-pub fn read_csv_rows(path: &Path, n_inputs: usize) -> Result<CsvTable, StudyError> {
-    let format = |msg: String| StudyError::Format {
+pub fn read_csv_rows(path: &Path, n_inputs: usize) -> Result<CsvTable, SweepError> {
+    let format = |msg: String| SweepError::Format {
         path: path.to_path_buf(),
         msg,
     };
-    let csv_err = |source| StudyError::Csv {
+    let csv_err = |source| SweepError::Csv {
         path: path.to_path_buf(),
         source,
     };
-    let file = File::open(path).map_err(|source| StudyError::Io {
+    let file = File::open(path).map_err(|source| SweepError::Io {
         action: "opening",
         path: path.to_path_buf(),
         source,
@@ -439,12 +439,12 @@ pub fn read_csv_rows(path: &Path, n_inputs: usize) -> Result<CsvTable, StudyErro
 }
 
 /// Reads a finished study in `dir` (its `study.json` and `cases.csv`).
-pub fn read_study(dir: &Path) -> Result<CsvTable, StudyError> {
+pub fn read_study(dir: &Path) -> Result<CsvTable, SweepError> {
     let manifest = read_manifest(dir)?;
     let path = dir.join(CSV_FILE);
     let table = read_csv_rows(&path, manifest.axes.len())?;
     if table.keys != manifest.keys() || table.columns != manifest.columns {
-        return Err(StudyError::Format {
+        return Err(SweepError::Format {
             path,
             msg: "header does not match study.json".to_string(),
         });

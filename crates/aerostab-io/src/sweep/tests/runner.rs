@@ -2,9 +2,9 @@
 
 use std::sync::Mutex;
 
-use crate::study::{
-    CSV_FILE, CaseFailure, CaseRunner, CaseStatus, PARQUET_FILE, Progress, StudyError, read_study,
-    run_study,
+use crate::sweep::{
+    CSV_FILE, CaseFailure, CaseRunner, CaseStatus, PARQUET_FILE, Progress, SweepError, read_study,
+    run_sweep,
 };
 
 use super::{Toy, big_plan, opts, plan, read, run, small_plan};
@@ -123,7 +123,7 @@ fn clashing_columns_are_refused() {
     ] {
         let e = run(&p, &Named(cols), &opts(dir.path(), 1)).unwrap_err();
         assert!(
-            matches!(&e, StudyError::Columns(m) if m.contains(needle)),
+            matches!(&e, SweepError::Columns(m) if m.contains(needle)),
             "{e}"
         );
     }
@@ -168,7 +168,7 @@ fn progress_is_reported_per_chunk() {
     let p = big_plan(10, 60);
     let seen = Mutex::new(Vec::new());
     let record = |pr: Progress| seen.lock().unwrap().push(pr);
-    run_study(&p, &Toy::new(), &opts(dir.path(), 2), &record).unwrap();
+    run_sweep(&p, &Toy::new(), &opts(dir.path(), 2), &record).unwrap();
     let seen = seen.into_inner().unwrap();
     let done: Vec<usize> = seen.iter().map(|p| p.done).collect();
     assert_eq!(done, [0, 256, 512, 600]);

@@ -1,4 +1,4 @@
-//! The study folder: which files mean which state, and taking over a
+//! Resuming a sweep: which files in its folder mean which state, and taking over a
 //! partial study (torn last line, Parquet rebuilt from the CSV).
 
 use std::fs::{File, OpenOptions};
@@ -6,7 +6,7 @@ use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
 
 use super::sink::{CsvSink, ParquetSink, Row, parse_record};
-use super::{CSV_FILE, CaseStatus, MANIFEST_FILE, PARQUET_FILE, PARTIAL_SUFFIX, Plan, StudyError};
+use super::{CSV_FILE, CaseStatus, MANIFEST_FILE, PARQUET_FILE, PARTIAL_SUFFIX, Plan, SweepError};
 
 pub(super) struct Paths {
     pub(super) dir: PathBuf,
@@ -43,20 +43,20 @@ pub(super) enum State {
 pub(super) fn io_err(
     action: &'static str,
     path: &Path,
-) -> impl FnOnce(std::io::Error) -> StudyError {
+) -> impl FnOnce(std::io::Error) -> SweepError {
     let path = path.to_path_buf();
-    move |source| StudyError::Io {
+    move |source| SweepError::Io {
         action,
         path,
         source,
     }
 }
 
-pub(super) fn exists(path: &Path) -> Result<bool, StudyError> {
+pub(super) fn exists(path: &Path) -> Result<bool, SweepError> {
     path.try_exists().map_err(io_err("checking", path))
 }
 
-pub(super) fn state(p: &Paths) -> Result<State, StudyError> {
+pub(super) fn state(p: &Paths) -> Result<State, SweepError> {
     if exists(&p.csv_partial)? || exists(&p.parquet_partial)? {
         return Ok(State::Partial);
     }
@@ -69,7 +69,7 @@ pub(super) fn state(p: &Paths) -> Result<State, StudyError> {
 }
 
 /// The byte length of the file's prefix that ends with its last `\n`.
-pub(super) fn complete_prefix(path: &Path) -> Result<u64, StudyError> {
+pub(super) fn complete_prefix(path: &Path) -> Result<u64, SweepError> {
     let mut f = File::open(path).map_err(io_err("opening", path))?;
     let mut pos = f.metadata().map_err(io_err("reading", path))?.len();
     let mut buf = vec![0u8; 1 << 16];
@@ -101,8 +101,8 @@ pub(super) fn scan_rows(
     limit: u64,
     header: &[String],
     plan: &Plan,
-    visit: &mut dyn FnMut(&Row) -> Result<(), StudyError>,
-) -> Result<Scan, StudyError> {
+    visit: &mut dyn FnMut(&Row) -> Result<(), SweepError>,
+) -> Result<Scan, SweepError> {
     let file = File::open(path).map_err(io_err("opening", path))?;
     let mut rdr = csv::ReaderBuilder::new()
         .has_headers(false)
@@ -110,7 +110,7 @@ pub(super) fn scan_rows(
         .buffer_capacity(1 << 16)
         .from_reader(file.take(limit));
     let csv_err = |source: csv::Error| match source.kind() {
-        csv::ErrorKind::Io(_) => Some(StudyError::Csv {
+        csv::ErrorKind::Io(_) => Some(SweepError::Csv {
             path: path.to_path_buf(),
             source,
         }),
@@ -128,7 +128,7 @@ pub(super) fn scan_rows(
         Err(e) => return csv_err(e).map_or(Ok(scan), Err),
     }
     if rec.iter().ne(header.iter().map(|h| h.as_bytes())) {
-        return Err(StudyError::Format {
+        return Err(SweepError::Format {
             path: path.to_path_buf(),
             msg: "the header does not match study.json".to_string(),
         });
@@ -173,7 +173,7 @@ pub(super) fn recover(
     plan: &Plan,
     header: &[String],
     columns: &[String],
-) -> Result<(CsvSink, ParquetSink, usize, usize), StudyError> {
+) -> Result<(CsvSink, ParquetSink, usize, usize), SweepError> {
     let pq_file =
         File::create(&p.parquet_partial).map_err(io_err("creating", &p.parquet_partial))?;
     let mut pq = ParquetSink::new(pq_file, &p.parquet_partial, &plan.keys(), columns)?;
