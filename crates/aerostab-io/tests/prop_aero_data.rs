@@ -7,7 +7,6 @@
 //! names the file (and a line of it where it has one) — never a panic or a
 //! hang. Then focused tests of what the readers refuse.
 
-#[path = "prop_mutate.rs"]
 mod mutate;
 
 use std::path::{Path, PathBuf};

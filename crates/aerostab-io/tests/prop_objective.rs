@@ -4,7 +4,6 @@
 //! (which aborts the process) or a hang. Parsing runs on a thread with the
 //! default 2 MiB stack, as a worker thread has.
 
-#[path = "prop_mutate.rs"]
 mod mutate;
 
 use aerostab::metrics::Metrics;

@@ -6,7 +6,6 @@
 //! focused tests of each range the reader enforces, with the file, line and
 //! column in the message.
 
-#[path = "prop_mutate.rs"]
 mod mutate;
 
 use std::f64::consts::PI;
