@@ -465,6 +465,13 @@ impl Config {
         };
         aerostat.validate()?;
         let r = &self.run;
+        if !r.wind_heading_deg.is_finite() {
+            return Err(invalid(
+                "run.wind_heading_deg",
+                r.wind_heading_deg,
+                "must be a finite number",
+            ));
+        }
         let wind =
             Wind::steady(r.wind_speed_m_s, r.wind_heading_deg.to_radians()).map_err(|_| {
                 if r.wind_speed_m_s.is_finite() {

@@ -134,6 +134,9 @@ impl FromStr for KeyPath {
         if key.is_empty() {
             return Err(bad("it is empty"));
         }
+        if key.len() > crate::source::MAX_KEY_LENGTH {
+            return Err(bad("it is longer than any key of the configuration"));
+        }
         let mut segments = Vec::new();
         for part in key.split('.') {
             let name_end = part.find('[').unwrap_or(part.len());

@@ -370,6 +370,10 @@ pub fn gas_key(e: &GasError) -> &'static str {
     }
 }
 
+/// The longest key a `--set` may name, in characters and in dotted parts.
+pub const MAX_KEY_LENGTH: usize = 128;
+pub const MAX_KEY_DEPTH: usize = 8;
+
 /// Parses `KEY=VALUE` of a `--set`.
 fn split_set(assignment: &str) -> Result<(String, String), ConfigError> {
     let bad = |message: &str| ConfigError::At {
@@ -385,6 +389,14 @@ fn split_set(assignment: &str) -> Result<(String, String), ConfigError> {
     let k = k.trim();
     if k.is_empty() || k.split('.').any(str::is_empty) {
         return Err(bad("the key must be a dotted path such as payload.mass_kg"));
+    }
+    // No key of the schema is longer or deeper; a longer one would only make
+    // (quadratically) large tables before it is refused.
+    if k.len() > MAX_KEY_LENGTH || k.split('.').count() > MAX_KEY_DEPTH {
+        return Err(bad(&format!(
+            "the key is longer than any of the configuration's ({MAX_KEY_LENGTH} characters, \
+             {MAX_KEY_DEPTH} parts at most)"
+        )));
     }
     Ok((k.to_owned(), v.trim().to_owned()))
 }

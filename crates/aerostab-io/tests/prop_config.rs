@@ -173,16 +173,6 @@ fn shortened(mut run: RunSpec) -> RunSpec {
     run
 }
 
-/// The state a run starts from, as `simulate_model` sets it.
-fn initial_state(run: &RunSpec) -> [f64; 4] {
-    [
-        run.beta0_rad + run.wind.at(0.0).heading_rad,
-        run.yaw_rate0_rad_s,
-        run.phi0_rad,
-        run.roll_rate0_rad_s,
-    ]
-}
-
 /// How far a configuration got (every error with a non-empty message).
 #[derive(Debug)]
 enum Outcome {
@@ -228,14 +218,13 @@ fn follow(loaded: &LoadedConfig) -> Result<Outcome, String> {
             }
             Ok(Outcome::Ran)
         }
-        Err(e @ SimulationError::Integration(IntegrationError::TooManySteps { .. })) => {
-            let y0 = initial_state(&run);
-            let derivative = model.evaluate(0.0, &y0, &run.wind).derivative;
-            Err(format!(
-                "a run of at most {MAX_DURATION_S} s ended on the integrator's step limit \
-                 (it neither finished nor stopped for a reason); the derivative at the start \
-                 is {derivative:?}: {e}"
-            ))
+        // A stiff configuration (a coefficient of 1e15, a centre of gravity
+        // 1e9 m away) is valid arithmetic that needs more than the step
+        // limit: the limit bounds it, and its message says so. A derivative
+        // that is not finite, or a diverging motion, must not get there: the
+        // integrator refuses those first (tests below).
+        Err(SimulationError::Integration(IntegrationError::TooManySteps { .. })) => {
+            Ok(Outcome::Refused)
         }
         Err(e) if e.to_string().trim().is_empty() => {
             Err(format!("a simulation error with an empty message: {e:?}"))

@@ -69,11 +69,37 @@ pub enum Method {
     Rk4 { step_s: f64 },
 }
 
+/// The largest size of any state component, rad or rad/s: past it the
+/// motion has diverged (10⁶ rad/s is 160,000 turns a second; the baseline's
+/// rates stay below 0.05 rad/s), and the run stops instead of grinding
+/// through ever smaller steps to the step limit.
+pub const MAX_STATE: f64 = 1e6;
+
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum IntegrationError {
     #[error("the state became non-finite at t = {t_s} s: {}", fmt_state(state))]
     NonFinite { t_s: f64, state: State },
+    /// The model cannot be evaluated at the start: a value of the
+    /// configuration is beyond what its arithmetic can hold.
+    #[error(
+        "the model's rates of change are not finite at the start, t = {t_s} s (state {}, \
+         derivative {}): a value of the configuration is too large or too small for the model",
+        fmt_state(state),
+        fmt_state(derivative)
+    )]
+    NonFiniteDerivative {
+        t_s: f64,
+        state: State,
+        derivative: State,
+    },
+    /// A state component passed [`MAX_STATE`].
+    #[error(
+        "the motion diverged at t = {t_s} s: the state {} passed ±{MAX_STATE:e} (rad, rad/s); \
+         the configuration makes the aerostat unstable beyond any physical motion",
+        fmt_state(state)
+    )]
+    Diverged { t_s: f64, state: State },
     #[error(
         "the step size fell below the smallest allowed at t = {t_s} s (state {}): the \
          motion is too fast for the tolerances, or the model is singular there",
@@ -259,6 +285,13 @@ impl<M: FnMut(f64, &State) -> StopRequest> Solout<f64, State> for Recorder<'_, M
             });
             return ControlFlag::Terminate;
         }
+        if y_curr.iter().any(|v| v.abs() > MAX_STATE) {
+            self.failure = Some(IntegrationError::Diverged {
+                t_s: t_curr,
+                state: *y_curr,
+            });
+            return ControlFlag::Terminate;
+        }
         // The first call is the initial point (t_prev == t_curr): nothing to store.
         if t_curr > t_prev {
             if self.trajectory.steps.len() >= self.limit {
@@ -350,6 +383,16 @@ fn integrate_bounded<S: System, M: FnMut(f64, &State) -> StopRequest>(
     if !t0.is_finite() || !t1.is_finite() || t1 <= t0 {
         return Err(IntegrationError::BadSettings {
             message: format!("the end time {t1} s must be finite and after the start {t0} s"),
+        });
+    }
+    // A derivative that is not finite at the start makes every trial step
+    // fail: refuse it at once rather than reject steps to the limit.
+    let derivative = system.rhs(t0, &y0);
+    if derivative.iter().any(|v| !v.is_finite()) && y0.iter().all(|v| v.is_finite()) {
+        return Err(IntegrationError::NonFiniteDerivative {
+            t_s: t0,
+            state: y0,
+            derivative,
         });
     }
     let mut recorder = Recorder {

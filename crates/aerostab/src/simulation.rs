@@ -258,7 +258,7 @@ impl RunSpec {
     /// | `run.pitch_deg` | finite, strictly between −90 and 90 |
     /// | `run.duration_s`, `run.output_interval_s` | finite, > 0 |
     /// | `run.rtol` (Dormand–Prince) | in ([`MIN_RTOL`], 1): a relative tolerance of 1 or more controls nothing, one below ten rounding errors cannot be met (with the step pinned, `initial_step_s == max_step_s`, any finite value > 0: nothing is meant to be controlled) |
-    /// | `run.atol` (Dormand–Prince) | finite, > 0 |
+    /// | `run.atol` (Dormand–Prince) | finite, ≥ 2.2e-308 (normal) |
     /// | `run.max_step_s`, `run.initial_step_s` (Dormand–Prince, when given) | finite, > 0 |
     /// | `run.step_s` (RK4) | finite, > 0 and at most `run.duration_s` |
     /// | `run.settling_fraction` | in (0, 1) |
@@ -355,7 +355,15 @@ impl RunSpec {
                          nothing, and one below ten rounding errors (10 ε) cannot be met",
                     ));
                 }
-                positive("run.atol", atol)?;
+                // A subnormal tolerance scales the first step to 0.
+                if !(atol.is_finite() && atol >= f64::MIN_POSITIVE) {
+                    return Err(bad(
+                        "run.atol",
+                        atol,
+                        "must be a finite number of at least 2.2e-308 (the smallest normal \
+                         double: a smaller one makes the first step 0)",
+                    ));
+                }
                 if let Some(h) = max_step_s {
                     positive("run.max_step_s", h)?;
                 }

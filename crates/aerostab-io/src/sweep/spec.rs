@@ -1,6 +1,7 @@
 //! Parsing of `--vary KEY=SPEC` arguments into axes of values.
 
 use super::{MAX_AXIS_VALUES, SweepError};
+use crate::keys::KeyPath;
 
 /// What a SPEC may be, quoted in every parse error.
 const ALLOWED: &str = "expected a list `v1,v2,...`, a range `a:b:step` or `linspace(a,b,n)`";
@@ -59,7 +60,7 @@ impl Axis {
             return Err(err(format!("no values; {ALLOWED}")));
         }
         if values.len() > MAX_AXIS_VALUES {
-            return Err(err(too_many(values.len())));
+            return Err(err(too_many(values.len() as f64)));
         }
         if let Some(v) = values.iter().find(|v| !v.is_finite()) {
             return Err(err(format!("value {v} is not finite")));
@@ -146,46 +147,17 @@ impl Bounds {
 /// Checks a dotted key: segments of `A-Za-z0-9_-`, each optionally followed by
 /// index suffixes `[N]`, joined by `.`.
 fn check_key(key: &str) -> Result<(), String> {
-    let bad = |why: &str| {
-        Err(format!(
-            "invalid key `{key}` ({why}); expected a dotted key like `tether.length_m` \
+    // The one set of key checks: the typed key path's.
+    key.parse::<KeyPath>().map(drop).map_err(|e| {
+        format!(
+            "invalid key `{key}` ({e}); expected a dotted key like `tether.length_m` \
              or `payload.position_m[0]`"
-        ))
-    };
-    if key.is_empty() {
-        return bad("empty");
-    }
-    for segment in key.split('.') {
-        let name_end = segment.find('[').unwrap_or(segment.len());
-        let (name, mut rest) = segment.split_at(name_end);
-        if name.is_empty() {
-            return bad("empty segment");
-        }
-        if !name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
-        {
-            return bad("segments may hold only letters, digits, `_` and `-`");
-        }
-        while !rest.is_empty() {
-            let Some(inner) = rest.strip_prefix('[') else {
-                return bad("text after an index");
-            };
-            let Some(close) = inner.find(']') else {
-                return bad("unclosed `[`");
-            };
-            let digits = &inner[..close];
-            if digits.is_empty() || !digits.chars().all(|c| c.is_ascii_digit()) {
-                return bad("an index must be `[N]` with N a non-negative integer");
-            }
-            rest = &inner[close + 1..];
-        }
-    }
-    Ok(())
+        )
+    })
 }
 
-fn too_many(n: usize) -> String {
-    format!("{n} values, more than the limit of {MAX_AXIS_VALUES} per axis")
+fn too_many(n: f64) -> String {
+    format!("{n:.0} values, more than the limit of {MAX_AXIS_VALUES} per axis")
 }
 
 fn number(text: &str, what: &str) -> Result<f64, String> {
@@ -234,7 +206,7 @@ pub fn parse_values(spec: &str) -> Result<Vec<f64>, String> {
         .map(|(i, item)| number(item, &format!("list item {}", i + 1)))
         .collect::<Result<Vec<_>, _>>()?;
     if values.len() > MAX_AXIS_VALUES {
-        return Err(too_many(values.len()));
+        return Err(too_many(values.len() as f64));
     }
     Ok(values)
 }
@@ -267,7 +239,7 @@ fn range(s: &str) -> Result<Vec<f64>, String> {
     }
     let last = if on_grid { r } else { q.floor() };
     if last >= MAX_AXIS_VALUES as f64 {
-        return Err(too_many(last as usize + 1));
+        return Err(too_many(last + 1.0));
     }
     let last = last as usize;
     let decimal = decimal_grid(parts[0], parts[2], a, step, last);
@@ -325,21 +297,33 @@ fn linspace(inner: &str) -> Result<Vec<f64>, String> {
     let n: usize = n_text
         .parse()
         .map_err(|_| format!("linspace count `{n_text}` is not a whole number; expected n ≥ 1"))?;
+    if !(b - a).is_finite() {
+        return Err(format!(
+            "linspace from {a} to {b}: the span b − a is too large to be a number"
+        ));
+    }
     match n {
         0 => Err("linspace count is 0; expected n ≥ 1".to_string()),
         1 => Ok(vec![a]),
-        n if n > MAX_AXIS_VALUES => Err(too_many(n)),
+        n if n > MAX_AXIS_VALUES => Err(too_many(n as f64)),
         n => {
             let last = n - 1;
-            Ok((0..n)
-                .map(|i| {
-                    if i == last {
-                        b
-                    } else {
-                        a + (b - a) * i as f64 / last as f64
-                    }
-                })
-                .collect())
+            let at = |i: usize, fraction_first: bool| {
+                if i == last {
+                    b
+                } else if fraction_first {
+                    a + (b - a) * (i as f64 / last as f64)
+                } else {
+                    a + (b - a) * i as f64 / last as f64
+                }
+            };
+            let values: Vec<f64> = (0..n).map(|i| at(i, false)).collect();
+            if values.iter().all(|v| v.is_finite()) {
+                return Ok(values);
+            }
+            // (b − a)·i overflows near the ends of the doubles: take the
+            // fraction first (the values stay between a and b).
+            Ok((0..n).map(|i| at(i, true)).collect())
         }
     }
 }
