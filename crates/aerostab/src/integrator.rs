@@ -369,6 +369,20 @@ pub fn integrate<S: System, M: FnMut(f64, &State) -> StopRequest>(
     integrate_bounded(system, y0, t0, t1, method, monitor, MAX_STEPS)
 }
 
+/// A derivative that is not finite at the start makes every trial step
+/// fail: refuse it at once rather than reject steps to the limit.
+fn check_start<S: System>(system: &S, t0: f64, y0: State) -> Result<(), IntegrationError> {
+    let derivative = system.rhs(t0, &y0);
+    if derivative.iter().any(|v| !v.is_finite()) && y0.iter().all(|v| v.is_finite()) {
+        return Err(IntegrationError::NonFiniteDerivative {
+            t_s: t0,
+            state: y0,
+            derivative,
+        });
+    }
+    Ok(())
+}
+
 /// As [`integrate`], storing at most `limit` steps ([`MAX_STEPS`] there; a
 /// small limit in tests).
 fn integrate_bounded<S: System, M: FnMut(f64, &State) -> StopRequest>(
@@ -383,16 +397,6 @@ fn integrate_bounded<S: System, M: FnMut(f64, &State) -> StopRequest>(
     if !t0.is_finite() || !t1.is_finite() || t1 <= t0 {
         return Err(IntegrationError::BadSettings {
             message: format!("the end time {t1} s must be finite and after the start {t0} s"),
-        });
-    }
-    // A derivative that is not finite at the start makes every trial step
-    // fail: refuse it at once rather than reject steps to the limit.
-    let derivative = system.rhs(t0, &y0);
-    if derivative.iter().any(|v| !v.is_finite()) && y0.iter().all(|v| v.is_finite()) {
-        return Err(IntegrationError::NonFiniteDerivative {
-            t_s: t0,
-            state: y0,
-            derivative,
         });
     }
     let mut recorder = Recorder {
@@ -439,6 +443,7 @@ fn integrate_bounded<S: System, M: FnMut(f64, &State) -> StopRequest>(
             if let Some(h) = initial_step_s {
                 solver = solver.h0(h);
             }
+            check_start(system, t0, y0)?;
             solve_ode(&mut solver, &rhs, t0, t1, &y0, &mut recorder)
         }
         Method::Rk4 { step_s } => {
@@ -459,6 +464,7 @@ fn integrate_bounded<S: System, M: FnMut(f64, &State) -> StopRequest>(
                     advice: "lengthen run.step_s or shorten run.duration_s",
                 });
             }
+            check_start(system, t0, y0)?;
             recorder.trajectory.steps.reserve_exact(needed as usize);
             let mut solver = ExplicitRungeKutta::rk4(step_s).max_steps(limit);
             solve_ode(&mut solver, &rhs, t0, t1, &y0, &mut recorder)
@@ -534,8 +540,10 @@ mod tests {
         .unwrap_err();
         match err {
             IntegrationError::StepSizeUnderflow { t_s, state }
-            | IntegrationError::NonFinite { t_s, state } => {
-                // The singularity is at t = 1; the solver gets within 1e-3 of it.
+            | IntegrationError::NonFinite { t_s, state }
+            | IntegrationError::Diverged { t_s, state } => {
+                // The singularity is at t = 1; the solver gets within 1e-3 of it
+                // (y = 1/(1 − t) passes MAX_STATE = 1e6 at 1 − 1e-6).
                 assert!((t_s - 1.0).abs() < 1e-3, "stopped at {t_s}");
                 // There y = 1/(1 − t) is huge (or already non-finite).
                 assert!(
@@ -549,7 +557,8 @@ mod tests {
 
     #[test]
     fn rk4_into_a_blow_up_reports_non_finite() {
-        // A fixed step cannot shrink: the state overflows to infinity and the run stops there.
+        // A fixed step cannot shrink: the state passes any bound near the
+        // singularity at t = 1 (y = 1/(1 − t)), and the run stops there.
         let err = integrate(
             &BlowUp,
             [1.0, 0.0, 0.0, 0.0],
@@ -560,10 +569,14 @@ mod tests {
         )
         .unwrap_err();
         assert!(
-            matches!(err, IntegrationError::NonFinite { t_s, .. } if t_s > 0.9 && t_s < 1.1),
+            matches!(
+                err,
+                IntegrationError::NonFinite { t_s, .. } | IntegrationError::Diverged { t_s, .. }
+                    if t_s > 0.9 && t_s < 1.1
+            ),
             "{err:?}"
         );
-        assert!(err.to_string().contains("non-finite at t ="));
+        assert!(err.to_string().contains(" at t = "));
     }
 
     #[test]

@@ -68,7 +68,14 @@ fn rejected() -> Vec<(Edit, &'static str, f64, &'static str)> {
             Box::new(|r| r.method = dp5(1e-9, 0.0, None)),
             "run.atol",
             0.0,
-            "greater than 0",
+            "at least 2.2e-308",
+        ),
+        (
+            // Subnormal: the solver's first step, scaled by it, would be 0.
+            Box::new(|r| r.method = dp5(1e-9, 1e-320, None)),
+            "run.atol",
+            1e-320,
+            "at least 2.2e-308",
         ),
         (
             Box::new(|r| r.method = dp5(1e-9, f64::INFINITY, None)),
