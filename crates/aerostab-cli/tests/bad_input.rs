@@ -289,3 +289,47 @@ fn identify_free_keys_are_checked_and_named() {
         &["--bounds", "MIN 50 is not below MAX 10"],
     );
 }
+
+#[cfg(unix)]
+#[test]
+fn ctrl_c_while_writing_leaves_no_hidden_temporary_file() {
+    use std::process::{Command, Stdio};
+    use std::time::{Duration, Instant};
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    // 10⁶ samples: a time series of about 150 MB, written for long enough
+    // to be interrupted in the middle.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_aerostab"))
+        .args(["simulate", "--set", "run.output_interval_s=0.0001", "--out"])
+        .arg(&out)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let temporary = |d: &std::path::Path| {
+        std::fs::read_dir(d)
+            .into_iter()
+            .flatten()
+            .flatten()
+            .any(|e| e.file_name().to_string_lossy().starts_with(".tmp"))
+    };
+    let start = Instant::now();
+    while !temporary(&out) && start.elapsed() < Duration::from_secs(120) {
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    assert!(temporary(&out), "the write was not caught in progress");
+    let pid = child.id().to_string();
+    assert!(
+        Command::new("kill")
+            .args(["-INT", &pid])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130), "{status:?}");
+    assert!(!temporary(&out), "a temporary file was left behind");
+}
