@@ -51,11 +51,13 @@ use thiserror::Error;
 /// The fewest rows with both yaw and roll that a record must have.
 pub const MIN_ROWS: usize = 10;
 
-/// The largest wind speed a record may hold, m/s: far beyond any aerostat's
-/// survival wind (large tethered aerostats are rated to about 45 m/s) and at
-/// the limit of the model's incompressible aerodynamics (Mach 0.3 is about
-/// 100 m/s at sea level). A larger value is a corrupt cell or a wrong unit.
-pub const MAX_WIND_SPEED_M_S: f64 = 100.0;
+/// The largest wind speed a record may hold, m/s: the run's own bound
+/// ([`aerostab::simulation::MAX_WIND_SPEED_M_S`], Mach 0.3 at the lowest
+/// speed of sound of the troposphere and stratosphere, where the
+/// incompressible coefficients stop holding), far beyond any aerostat's
+/// survival wind (large tethered aerostats are rated to about 45 m/s). A
+/// larger value is a corrupt cell or a wrong unit.
+pub const MAX_WIND_SPEED_M_S: f64 = aerostab::simulation::MAX_WIND_SPEED_M_S;
 
 /// The largest size of a heading (yaw, wind direction), deg: about 2800
 /// turns. Unwrapped headings of many turns are allowed; no flight turns that
@@ -77,7 +79,7 @@ pub const MAX_SPAN_S: f64 = 86_400.0;
 /// wind, so it takes at least span / closest spacing steps; a record that
 /// forces more is refused here, at the row of the closest spacing, rather
 /// than by the integrator without a line. A day at 10 Hz is 864 000 steps.
-pub const MAX_FORCED_STEPS: f64 = 1_048_576.0;
+pub const MAX_FORCED_STEPS: f64 = aerostab::integrator::MAX_STEPS as f64;
 
 /// Column names and cell texts are shortened to this many characters in messages.
 const EXCERPT_CHARS: usize = 40;
@@ -363,7 +365,7 @@ fn check_range(k: usize, v: f64) -> Result<(), &'static str> {
         0 => (v.is_finite(), "a time must be finite in seconds"),
         1 => (
             v.is_finite() && (0.0..=MAX_WIND_SPEED_M_S).contains(&v),
-            "a wind speed must be finite, >= 0 and at most 100 m/s (MAX_WIND_SPEED_M_S)",
+            "a wind speed must be finite, >= 0 and at most 88.5 m/s (MAX_WIND_SPEED_M_S, Mach 0.3)",
         ),
         4 => (
             within(MAX_ROLL_DEG),

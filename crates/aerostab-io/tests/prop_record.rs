@@ -223,7 +223,7 @@ fn a_wind_of_1e6_m_s_is_refused_with_file_line_and_column() {
         msg.starts_with("test.csv:6: column `wind_speed_m_s` (wind_speed): `1e6` is out of range"),
         "{msg}"
     );
-    assert!(msg.contains("at most 100 m/s"), "{msg}");
+    assert!(msg.contains("at most 88.5 m/s"), "{msg}");
 }
 
 #[test]
