@@ -15,7 +15,7 @@ use aerostab_io::aero_data::{
     AeroData, AeroDataError, CaseMap, CsvColumns, FoamSelection, FoamTable, map_cases, parse_csv,
     parse_foam_table, read_csv, read_openfoam,
 };
-use mutate::{apply_text, excerpt, guarded, last_line, mutations};
+use mutate::{apply_text, config, excerpt, guarded, last_line, mutations};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 
@@ -169,15 +169,6 @@ fn check_foam(text: String) -> Result<(), TestCaseError> {
             Ok(())
         }
         Err(e) => check_error(&e, "case/force.dat", lines, &what),
-    }
-}
-
-fn config(cases: u32) -> ProptestConfig {
-    ProptestConfig {
-        cases,
-        failure_persistence: None,
-        max_shrink_time: 60_000,
-        ..ProptestConfig::default()
     }
 }
 

@@ -25,7 +25,7 @@ use aerostab::simulation::{SimulationError, simulate_model};
 use aerostab::{Model, RunSpec};
 use aerostab_io::source::Location;
 use aerostab_io::{ConfigError, KeyPath, LoadedConfig, Value, load, preset};
-use mutate::{Mutation, apply_text, excerpt, guarded, last_line, mutations};
+use mutate::{Mutation, apply_text, config, excerpt, guarded, last_line, mutations};
 use proptest::prelude::*;
 use proptest::sample::Index;
 use proptest::test_runner::TestCaseError;
@@ -299,15 +299,6 @@ fn check_text(seed: usize, m: &[Mutation]) -> Result<(), TestCaseError> {
     match outcome {
         Outcome::Load(e) | Outcome::Inputs(e) => check_file_error(&e, name, &text, &what),
         Outcome::Refused | Outcome::Ran => Ok(()),
-    }
-}
-
-fn config(cases: u32) -> ProptestConfig {
-    ProptestConfig {
-        cases,
-        failure_persistence: None,
-        max_shrink_time: 60_000,
-        ..ProptestConfig::default()
     }
 }
 

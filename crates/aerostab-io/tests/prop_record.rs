@@ -14,7 +14,7 @@ use aerostab_io::record::{
     ColumnMap, MAX_FORCED_STEPS, MAX_SPAN_S, MAX_WIND_SPEED_M_S, MIN_ROWS, Record, RecordError,
     read,
 };
-use mutate::{apply_text, excerpt, guarded, last_line, mutations};
+use mutate::{apply_text, config, excerpt, guarded, last_line, mutations};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 
@@ -146,15 +146,6 @@ fn check(text: String, map: ColumnMap) -> Result<(), TestCaseError> {
             );
             Ok(())
         }
-    }
-}
-
-fn config(cases: u32) -> ProptestConfig {
-    ProptestConfig {
-        cases,
-        failure_persistence: None,
-        max_shrink_time: 60_000,
-        ..ProptestConfig::default()
     }
 }
 

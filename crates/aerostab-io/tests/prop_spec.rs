@@ -13,18 +13,9 @@ mod mutate;
 use aerostab_io::source::Location;
 use aerostab_io::sweep::{Axis, Bounds, MAX_AXIS_VALUES, parse_values};
 use aerostab_io::{KeyPath, load, preset};
-use mutate::{apply_text, excerpt, guarded, mutations};
+use mutate::{apply_text, config, excerpt, guarded, mutations};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
-
-fn config(cases: u32) -> ProptestConfig {
-    ProptestConfig {
-        cases,
-        failure_persistence: None,
-        max_shrink_time: 60_000,
-        ..ProptestConfig::default()
-    }
-}
 
 /// Keys as the options take them, and keys that are not quite keys.
 const KEYS: &[&str] = &[

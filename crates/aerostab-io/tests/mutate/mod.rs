@@ -26,6 +26,17 @@ use proptest::prelude::*;
 use proptest::sample::Index;
 use proptest::test_runner::TestCaseError;
 
+/// The property tests' settings: `cases` inputs, no regression files
+/// written into the repository, a minute at most to shrink a failure.
+pub fn config(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        cases,
+        failure_persistence: None,
+        max_shrink_time: 60_000,
+        ..ProptestConfig::default()
+    }
+}
+
 /// How long one input may take before it counts as a hang. The inputs are
 /// bounded (a seed plus at most a few hundred kB), so a linear reader takes
 /// milliseconds even in a debug build; this is three orders of magnitude
