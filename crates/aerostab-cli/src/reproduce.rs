@@ -8,9 +8,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use aerostab::paper_studies::{
-    BASELINE_BETA0_DEG, PAYLOAD_STATIONS_M, PaperStudy, SETTLING_FRACTION, StudyDesign, TABLE_8,
-    Verdict, judge_baseline, judge_direction_study, judge_payload_study, judge_speed_study,
-    paper_studies, yaw_band_deg,
+    BASELINE_BETA0_DEG, PaperStudy, SETTLING_FRACTION, StudyDesign, TABLE_8, Verdict,
+    judge_baseline, judge_direction_study, judge_payload_study, judge_speed_study, paper_studies,
+    payload_optimum, yaw_band_deg,
 };
 use aerostab_io::Value;
 use aerostab_io::case::{CaseError, CaseOutcome, CaseSetup};
@@ -158,24 +158,14 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<(), Failure> {
 
     // The optimum over the payload station, by the paper's weighting.
     let objective = Objective::paper();
-    let (lo, hi) = PAYLOAD_STATIONS_M
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
-            (lo.min(*x), hi.max(*x))
-        });
+    let design = payload_optimum();
     let bounds = [Bounds {
-        key: paper_studies()[0].key.to_owned(),
-        lo,
-        hi,
+        key: design.key.to_owned(),
+        lo: design.lo,
+        hi: design.hi,
     }];
-    // 13 scan points: the seven stations and the midpoints between them.
-    let optimum = optimize(
-        &setup,
-        &bounds,
-        &objective,
-        2 * PAYLOAD_STATIONS_M.len() - 1,
-    )
-    .map_err(|e| Failure::run(e.to_string()))?;
+    let optimum = optimize(&setup, &bounds, &objective, design.scan)
+        .map_err(|e| Failure::run(e.to_string()))?;
     let opt_dir = out.join("optimum");
     std::fs::create_dir_all(&opt_dir).map_err(|e| Failure::run(e.to_string()))?;
     let finite: Vec<(f64, f64)> = optimum.slices[0]

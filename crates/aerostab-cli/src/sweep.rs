@@ -52,12 +52,13 @@ impl CaseRunner for Runner {
 
     fn run(&self, index: usize, inputs: &[f64]) -> Result<Vec<Option<f64>>, CaseFailure> {
         let outcome = self.setup.run(&self.keys, inputs);
+        let Some(kept) = &self.kept else {
+            return Ok(outcome?.row());
+        };
         let row = outcome.as_ref().map(CaseOutcome::row).map_err(Clone::clone);
-        if let Some(kept) = &self.kept {
-            kept.lock()
-                .unwrap_or_else(|p| p.into_inner())
-                .insert(index, outcome);
-        }
+        kept.lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .insert(index, outcome);
         Ok(row?)
     }
 }

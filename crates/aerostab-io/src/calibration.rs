@@ -21,7 +21,7 @@ use rayon::prelude::*;
 use thiserror::Error;
 
 use crate::case::{CaseSetup, key_paths};
-use crate::keys::{KeyPath, Value};
+use crate::keys::{KeyPath, KeyPathError, Value};
 use crate::objective::Objective;
 use crate::preset::{PAPER, TABLE6_YAW_DAMPING};
 use crate::source::{ConfigError, LoadedConfig, load};
@@ -75,6 +75,9 @@ pub struct Calibration {
 pub enum CalibrationError {
     #[error(transparent)]
     Config(#[from] ConfigError),
+    /// A key of the procedure that is not written as a key (names it).
+    #[error("calibrate: {0}")]
+    Key(#[from] KeyPathError),
     #[error("stage 1: {0}")]
     Search(#[from] OptimumError),
 }
@@ -140,9 +143,9 @@ fn stage2_values(p: &[f64; 5]) -> [Value; 5] {
 /// finds no finite misfit.
 pub fn calibrate() -> Result<Calibration, CalibrationError> {
     let base = load("preset paper", PAPER, &[])?;
-    let payload: KeyPath = PAYLOAD_KEY.parse().map_err(|e| key_error(PAYLOAD_KEY, e))?;
+    let payload: KeyPath = PAYLOAD_KEY.parse()?;
     let names: Vec<&str> = STAGE1.iter().map(|(k, _, _)| *k).collect();
-    let keys = key_paths(&names).map_err(|e| key_error(names[0], e))?;
+    let keys = key_paths(&names)?;
     let bounds: Vec<(f64, f64)> = STAGE1.iter().map(|(_, lo, hi)| (*lo, *hi)).collect();
     let f = |x: &[f64]| table8_misfit(&base, &keys, &payload, x);
     let stage1 = minimize(&f, &bounds, STAGE1_SCAN, STAGE1_ITERATIONS)?;
@@ -154,7 +157,7 @@ pub fn calibrate() -> Result<Calibration, CalibrationError> {
         .collect();
     let mut stage1_config = base.clone();
     stage1_config.set_numbers(ORIGIN, &keys, &fixed)?;
-    let stage2_keys = key_paths(&STAGE2_KEYS).map_err(|e| key_error(STAGE2_KEYS[0], e))?;
+    let stage2_keys = key_paths(&STAGE2_KEYS)?;
 
     let objective = Objective::paper();
     let band = yaw_band_deg();
@@ -237,15 +240,4 @@ fn shown(v: &Value) -> String {
         ),
         other => other.to_string(),
     }
-}
-
-fn key_error(key: &str, e: crate::keys::KeyPathError) -> CalibrationError {
-    CalibrationError::Config(ConfigError::At {
-        location: crate::source::Location::Override {
-            origin: ORIGIN.to_owned(),
-            assignment: key.to_owned(),
-        },
-        key: Some(key.to_owned()),
-        message: e.to_string(),
-    })
 }

@@ -117,8 +117,7 @@ impl CaseSetup {
     /// # Errors
     /// The first key that is malformed or names no number, located at the option.
     pub fn check_keys(&self, keys: &[KeyPath], first: &[f64]) -> Result<(), ConfigError> {
-        let mut trial = self.loaded.clone();
-        trial.set_numbers(&self.origin, keys, first)
+        self.configure(keys, first).map(drop)
     }
 
     /// The configuration of the case `keys[i] = values[i]`.

@@ -17,7 +17,7 @@ use aerostab::layout::{Layout, MassSpec, TrimLayout};
 use aerostab::mass_properties::PointMass;
 use aerostab::metrics::MetricSettings;
 use aerostab::simulation::RunSpec;
-use aerostab::wind::Wind;
+use aerostab::wind::{Wind, WindError};
 
 use crate::schema::*;
 
@@ -465,68 +465,35 @@ impl Config {
         };
         aerostat.validate()?;
         let r = &self.run;
-        if !r.wind_heading_deg.is_finite() {
-            return Err(invalid(
-                "run.wind_heading_deg",
-                r.wind_heading_deg,
-                "must be a finite number",
-            ));
-        }
-        let wind =
-            Wind::steady(r.wind_speed_m_s, r.wind_heading_deg.to_radians()).map_err(|_| {
-                if r.wind_speed_m_s.is_finite() {
-                    invalid(
-                        "run.wind_speed_m_s",
-                        r.wind_speed_m_s,
-                        "must be 0 or greater (0 is the free roll pendulum)",
-                    )
-                } else {
-                    invalid(
-                        "run.wind_speed_m_s",
-                        r.wind_speed_m_s,
-                        "must be a finite number",
-                    )
-                }
-            })?;
-        if !r.wind_heading_deg.is_finite() {
-            return Err(invalid(
-                "run.wind_heading_deg",
-                r.wind_heading_deg,
-                "must be a finite number",
-            ));
-        }
-        if !(r.pitch_deg.is_finite() && r.pitch_deg.abs() < 90.0) {
-            return Err(invalid(
-                "run.pitch_deg",
-                r.pitch_deg,
-                "must lie strictly between -90 and 90",
-            ));
-        }
+        let wind = Wind::steady(r.wind_speed_m_s, r.wind_heading_deg.to_radians()).map_err(
+            |e| match e {
+                WindError::BadHeading { .. } => invalid(
+                    "run.wind_heading_deg",
+                    r.wind_heading_deg,
+                    "must be a finite number",
+                ),
+                _ if r.wind_speed_m_s.is_finite() => invalid(
+                    "run.wind_speed_m_s",
+                    r.wind_speed_m_s,
+                    "must be 0 or greater (0 is the free roll pendulum)",
+                ),
+                _ => invalid(
+                    "run.wind_speed_m_s",
+                    r.wind_speed_m_s,
+                    "must be a finite number",
+                ),
+            },
+        )?;
+        // Every range of the run (pitch, tolerances, steps, spans, output
+        // size) is checked by `RunSpec::validate` below.
         let method = match r.method {
-            MethodConfig::Dopri5 => {
-                for (key, tol) in [("run.rtol", r.rtol), ("run.atol", r.atol)] {
-                    if !(tol.is_finite() && tol > 0.0) {
-                        return Err(invalid(key, tol, "must be greater than 0"));
-                    }
-                }
-                if let Some(h) = r.max_step_s
-                    && !(h.is_finite() && h > 0.0)
-                {
-                    return Err(invalid("run.max_step_s", h, "must be greater than 0"));
-                }
-                Method::DormandPrince {
-                    rtol: r.rtol,
-                    atol: r.atol,
-                    max_step_s: r.max_step_s,
-                    initial_step_s: None,
-                }
-            }
-            MethodConfig::Rk4 => {
-                if !(r.step_s.is_finite() && r.step_s > 0.0) {
-                    return Err(invalid("run.step_s", r.step_s, "must be greater than 0"));
-                }
-                Method::Rk4 { step_s: r.step_s }
-            }
+            MethodConfig::Dopri5 => Method::DormandPrince {
+                rtol: r.rtol,
+                atol: r.atol,
+                max_step_s: r.max_step_s,
+                initial_step_s: None,
+            },
+            MethodConfig::Rk4 => Method::Rk4 { step_s: r.step_s },
         };
         let run = RunSpec {
             wind,

@@ -339,29 +339,9 @@ impl Settable for String {
     }
 }
 
-/// Numbers in a fixed or growable array: an element by index, or the whole.
-fn set_numbers(
-    slots: &mut [f64],
-    path: &Walk,
-    value: &Value,
-    resize: Option<&mut Vec<f64>>,
-) -> Result<(), KeyPathError> {
+/// One element of an array of numbers, by index (`position_m[0]`).
+fn set_element(slots: &mut [f64], path: &Walk, value: &Value) -> Result<(), KeyPathError> {
     match path.next() {
-        None => match (value, resize) {
-            (Value::Numbers(v), Some(vec)) => {
-                vec.clone_from(v);
-                Ok(())
-            }
-            (Value::Numbers(v), None) if v.len() == slots.len() => {
-                slots.copy_from_slice(v);
-                Ok(())
-            }
-            (Value::Numbers(v), None) => Err(KeyPathError::WrongType {
-                expected: "an array of 3 numbers",
-                given: format!("an array of {} numbers", v.len()),
-            }),
-            (other, _) => Err(wrong("an array of numbers", other)),
-        },
         Some(Segment::Index(i)) => {
             let len = slots.len();
             let slot = slots.get_mut(*i).ok_or_else(|| KeyPathError::OutOfRange {
@@ -372,6 +352,15 @@ fn set_numbers(
             slot.set_at(&path.deeper(), value)
         }
         Some(Segment::Key(_)) => Err(path.below_leaf()),
+        None => Err(wrong("an array of numbers", value)),
+    }
+}
+
+/// The numbers of a whole-array value.
+fn whole(value: &Value) -> Result<&[f64], KeyPathError> {
+    match value {
+        Value::Numbers(v) => Ok(v),
+        other => Err(wrong("an array of numbers", other)),
     }
 }
 
@@ -392,7 +381,15 @@ fn number_in(slots: &[f64], path: &Walk) -> Result<Option<f64>, KeyPathError> {
 
 impl<const N: usize> Settable for [f64; N] {
     fn set_at(&mut self, path: &Walk, value: &Value) -> Result<(), KeyPathError> {
-        set_numbers(self, path, value, None)
+        if !path.is_end() {
+            return set_element(self, path, value);
+        }
+        let v = whole(value)?;
+        *self = v.try_into().map_err(|_| KeyPathError::WrongType {
+            expected: "an array of as many numbers as the key holds",
+            given: format!("an array of {} numbers for {N}", v.len()),
+        })?;
+        Ok(())
     }
 
     fn number_at(&self, path: &Walk) -> Result<Option<f64>, KeyPathError> {
@@ -402,11 +399,10 @@ impl<const N: usize> Settable for [f64; N] {
 
 impl Settable for Vec<f64> {
     fn set_at(&mut self, path: &Walk, value: &Value) -> Result<(), KeyPathError> {
-        let mut copy = self.clone();
-        set_numbers(&mut copy, path, value, Some(self))?;
-        if path.next().is_some() {
-            *self = copy;
+        if !path.is_end() {
+            return set_element(self, path, value);
         }
+        whole(value)?.clone_into(self);
         Ok(())
     }
 
@@ -539,12 +535,8 @@ fn set_in_optional<T: Settable + DeserializeOwned>(
     Ok(())
 }
 
-/// Words of a serde enum from a text value.
-fn set_word<T: DeserializeOwned>(
-    slot: &mut T,
-    path: &Walk,
-    value: &Value,
-) -> Result<(), KeyPathError> {
+/// A word of a serde enum (`"rk4"`) from a text value.
+fn word<T: DeserializeOwned>(path: &Walk, value: &Value) -> Result<T, KeyPathError> {
     if !path.is_end() {
         return Err(path.below_leaf());
     }
@@ -552,15 +544,15 @@ fn set_word<T: DeserializeOwned>(
         return Err(wrong("a word in quotes", value));
     };
     let parsed: Result<T, ValueError> = T::deserialize(word.as_str().into_deserializer());
-    *slot = parsed.map_err(|e| KeyPathError::Word(e.to_string()))?;
-    Ok(())
+    parsed.map_err(|e| KeyPathError::Word(e.to_string()))
 }
 
 macro_rules! words {
     ($($t:ty),* $(,)?) => {$(
         impl Settable for $t {
             fn set_at(&mut self, path: &Walk, value: &Value) -> Result<(), KeyPathError> {
-                set_word(self, path, value)
+                *self = word(path, value)?;
+                Ok(())
             }
             fn number_at(&self, path: &Walk) -> Result<Option<f64>, KeyPathError> {
                 if !path.is_end() {
@@ -571,12 +563,7 @@ macro_rules! words {
         }
         impl Settable for Option<$t> {
             fn set_at(&mut self, path: &Walk, value: &Value) -> Result<(), KeyPathError> {
-                let mut v: $t = match value {
-                    Value::Text(w) => set_word_new(w)?,
-                    other => return Err(wrong("a word in quotes", other)),
-                };
-                v.set_at(path, value)?;
-                *self = Some(v);
+                *self = Some(word(path, value)?);
                 Ok(())
             }
             fn number_at(&self, path: &Walk) -> Result<Option<f64>, KeyPathError> {
@@ -587,11 +574,6 @@ macro_rules! words {
             }
         }
     )*};
-}
-
-fn set_word_new<T: DeserializeOwned>(word: &str) -> Result<T, KeyPathError> {
-    let parsed: Result<T, ValueError> = T::deserialize(word.into_deserializer());
-    parsed.map_err(|e| KeyPathError::Word(e.to_string()))
 }
 
 words!(

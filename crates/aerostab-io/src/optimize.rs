@@ -36,8 +36,9 @@ pub struct OptimizeOutcome {
 pub enum OptimizeError {
     #[error("optimize needs at least one --vary KEY=MIN:MAX")]
     NoVariables,
-    #[error("--vary {key}: {source}")]
-    Key { key: String, source: KeyPathError },
+    /// A key that is not written as a key (the error names it).
+    #[error("--vary: {0}")]
+    Key(#[from] KeyPathError),
     /// A key that names no number of the schema, located.
     #[error(transparent)]
     Config(#[from] ConfigError),
@@ -61,10 +62,7 @@ pub fn optimize(
         return Err(OptimizeError::NoVariables);
     }
     let names: Vec<String> = bounds.iter().map(|b| b.key.clone()).collect();
-    let keys = key_paths(&names).map_err(|source| OptimizeError::Key {
-        key: names.join(", "),
-        source,
-    })?;
+    let keys = key_paths(&names)?;
     let lo_hi: Vec<(f64, f64)> = bounds.iter().map(|b| (b.lo, b.hi)).collect();
     setup.check_keys(&keys, &lo_hi.iter().map(|b| b.0).collect::<Vec<_>>())?;
     let f = |x: &[f64]| match setup.run(&keys, x) {

@@ -65,6 +65,19 @@ pub enum ConfigError {
 }
 
 impl ConfigError {
+    /// An error about `key`, given by the option `origin` (`--vary`,
+    /// `--free`, …) as `assignment` (`key=value`, or the key alone).
+    pub fn at_option(origin: &str, assignment: String, key: &str, message: String) -> Self {
+        Self::At {
+            location: Location::Override {
+                origin: origin.to_owned(),
+                assignment,
+            },
+            key: Some(key.to_owned()),
+            message,
+        }
+    }
+
     /// The dotted key the error is about, if any.
     pub fn key(&self) -> Option<&str> {
         match self {
@@ -254,13 +267,9 @@ impl LoadedConfig {
             shown: value.to_string(),
             origin: Some(origin.to_owned()),
         };
-        self.config.set(key, value).map_err(|e| ConfigError::At {
-            location: Location::Override {
-                origin: origin.to_owned(),
-                assignment: format!("{}={}", given.key, given.shown),
-            },
-            key: Some(given.key.clone()),
-            message: e.to_string(),
+        self.config.set(key, value).map_err(|e| {
+            let assignment = format!("{}={}", given.key, given.shown);
+            ConfigError::at_option(origin, assignment, &given.key, e.to_string())
         })?;
         self.locator.sets.push(given);
         Ok(())
@@ -287,13 +296,8 @@ impl LoadedConfig {
     /// # Errors
     /// A key the schema does not have, located at `origin key`.
     pub fn number(&self, origin: &str, key: &KeyPath) -> Result<Option<f64>, ConfigError> {
-        self.config.number(key).map_err(|e| ConfigError::At {
-            location: Location::Override {
-                origin: origin.to_owned(),
-                assignment: key.as_str().to_owned(),
-            },
-            key: Some(key.as_str().to_owned()),
-            message: e.to_string(),
+        self.config.number(key).map_err(|e| {
+            ConfigError::at_option(origin, key.as_str().to_owned(), key.as_str(), e.to_string())
         })
     }
 
@@ -353,7 +357,7 @@ impl LoadedConfig {
 }
 
 /// The key whose value an atmosphere error is about.
-pub fn atmosphere_key(e: &AtmosphereError) -> &'static str {
+fn atmosphere_key(e: &AtmosphereError) -> &'static str {
     match e {
         AtmosphereError::NonPositiveTemperature { .. } => "environment.temperature_offset_k",
         _ => "environment.altitude_m",
@@ -361,7 +365,7 @@ pub fn atmosphere_key(e: &AtmosphereError) -> &'static str {
 }
 
 /// The key whose value a lifting-gas error is about.
-pub fn gas_key(e: &GasError) -> &'static str {
+fn gas_key(e: &GasError) -> &'static str {
     match e {
         GasError::PurityOutOfRange { .. } => "gas.purity",
         GasError::NonPositivePressure { .. } => "gas.superpressure_pa",
@@ -401,6 +405,34 @@ fn split_set(assignment: &str) -> Result<(String, String), ConfigError> {
     Ok((k.to_owned(), v.trim().to_owned()))
 }
 
+/// Writes each `KEY=VALUE` assignment into the document, in order (a TOML
+/// value, or the raw text as a string); returns what was given, for
+/// locating later errors.
+fn apply_sets(
+    doc: &mut toml_edit::DocumentMut,
+    assignments: &[String],
+) -> Result<Vec<Given>, ConfigError> {
+    let mut given = Vec::new();
+    for assignment in assignments {
+        let (key, raw) = split_set(assignment)?;
+        let value = toml_edit::Value::from_str(&raw)
+            .unwrap_or_else(|_| toml_edit::Value::from(raw.as_str()));
+        set_value(doc.as_table_mut(), &key, value).map_err(|message| ConfigError::At {
+            location: Location::Set {
+                assignment: assignment.clone(),
+            },
+            key: Some(key.clone()),
+            message,
+        })?;
+        given.push(Given {
+            key,
+            shown: raw,
+            origin: None,
+        });
+    }
+    Ok(given)
+}
+
 /// Reads a configuration from its text, applying `--set` overrides in order.
 ///
 /// `name` is what messages call the source (a file path, or `preset paper`).
@@ -432,24 +464,7 @@ pub fn load(name: &str, text: &str, sets: &[String]) -> Result<LoadedConfig, Con
             format!("TOML syntax: {}", e.message().trim()),
         )
     })?;
-    let mut pairs = Vec::new();
-    for assignment in sets {
-        let (key, raw) = split_set(assignment)?;
-        let value = toml_edit::Value::from_str(&raw)
-            .unwrap_or_else(|_| toml_edit::Value::from(raw.as_str()));
-        set_value(doc.as_table_mut(), &key, value).map_err(|message| ConfigError::At {
-            location: Location::Set {
-                assignment: assignment.clone(),
-            },
-            key: Some(key.clone()),
-            message,
-        })?;
-        pairs.push(Given {
-            key,
-            shown: raw,
-            origin: None,
-        });
-    }
+    let pairs = apply_sets(&mut doc, sets)?;
     let merged = doc.to_string();
     let locator = Locator {
         name: name.to_owned(),
@@ -511,18 +526,7 @@ pub fn with_values(text: &str, assignments: &[String]) -> Result<String, ConfigE
         key: None,
         message: format!("TOML syntax: {}", e.message().trim()),
     })?;
-    for assignment in assignments {
-        let (key, raw) = split_set(assignment)?;
-        let value = toml_edit::Value::from_str(&raw)
-            .unwrap_or_else(|_| toml_edit::Value::from(raw.as_str()));
-        set_value(doc.as_table_mut(), &key, value).map_err(|message| ConfigError::At {
-            location: Location::Set {
-                assignment: assignment.clone(),
-            },
-            key: Some(key.clone()),
-            message,
-        })?;
-    }
+    apply_sets(&mut doc, assignments)?;
     Ok(doc.to_string())
 }
 

@@ -102,6 +102,27 @@ pub fn paper_studies() -> [StudyDesign; 3] {
     ]
 }
 
+/// The paper's optimum (Section 3.4) made a search: the payload station over
+/// the span of the study's stations.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct OptimumDesign {
+    pub key: &'static str,
+    pub lo: f64,
+    pub hi: f64,
+    /// Scan points: the seven stations and the midpoints between them.
+    pub scan: usize,
+}
+
+/// The payload-station optimum of [`paper_studies`]' payload study.
+pub fn payload_optimum() -> OptimumDesign {
+    OptimumDesign {
+        key: "payload.position_m[0]",
+        lo: PAYLOAD_STATIONS_M[PAYLOAD_STATIONS_M.len() - 1],
+        hi: PAYLOAD_STATIONS_M[0],
+        scan: 2 * PAYLOAD_STATIONS_M.len() - 1,
+    }
+}
+
 /// The yaw band of the baseline and payload studies, deg.
 pub fn yaw_band_deg() -> f64 {
     SETTLING_FRACTION * BASELINE_BETA0_DEG
