@@ -197,10 +197,8 @@ fn a_deeply_nested_objective_is_refused_not_a_stack_overflow() {
     ]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains("--objective") || err.contains("objective"),
-        "{err}"
-    );
+    // 500 pairs of parentheses count 2 levels each, around one name.
+    assert!(err.contains("nests 1002 levels deep; at most 64"), "{err}");
 }
 
 #[test]
