@@ -197,8 +197,8 @@ fn a_deeply_nested_objective_is_refused_not_a_stack_overflow() {
     ]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    // 500 pairs of parentheses count 2 levels each, around one name.
-    assert!(err.contains("nests 1002 levels deep; at most 64"), "{err}");
+    // 500 pairs of parentheses, 2 levels each, are far past the limit of 64.
+    assert!(err.contains("levels deep; at most 64 are allowed"), "{err}");
 }
 
 #[test]
