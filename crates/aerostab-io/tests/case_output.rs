@@ -23,3 +23,81 @@ fn a_case_without_samples_has_the_same_row_and_metrics() {
         assert_eq!(full.simulation.out_of_range, lean.simulation.out_of_range);
     }
 }
+
+/// A simulation seen one function at a time: the `Response` default of
+/// `signals`, which calls each function separately, as the metrics did
+/// before they evaluated the state once per grid point.
+struct OneByOne<'a>(aerostab::simulation::SimulatedResponse<'a>);
+
+impl aerostab::metrics::Response for OneByOne<'_> {
+    fn span(&self) -> (f64, f64) {
+        self.0.span()
+    }
+    fn scan_grid(&self) -> Vec<f64> {
+        self.0.scan_grid()
+    }
+    fn beta(&self, t: f64) -> f64 {
+        self.0.beta(t)
+    }
+    fn beta_rate(&self, t: f64) -> f64 {
+        self.0.beta_rate(t)
+    }
+    fn roll(&self, t: f64) -> f64 {
+        self.0.roll(t)
+    }
+    fn roll_rate(&self, t: f64) -> f64 {
+        self.0.roll_rate(t)
+    }
+    fn yaw_moments(&self, t: f64) -> (f64, f64) {
+        self.0.yaw_moments(t)
+    }
+    fn roll_moment(&self, t: f64) -> f64 {
+        self.0.roll_moment(t)
+    }
+    fn quasi_static_roll(&self, t: f64) -> Option<f64> {
+        self.0.quasi_static_roll(t)
+    }
+}
+
+#[test]
+fn the_metrics_read_from_one_evaluation_per_grid_point_are_the_functions_own() {
+    // The simulation's `signals` evaluates the state and the moments once per
+    // scan-grid point for every metric; each value must be the one its own
+    // function gives, so every metric is the same to the bit, and every
+    // metric is present in these cases (so each is compared).
+    use aerostab::metrics::{Response, measure};
+    use aerostab::simulation::SimulatedResponse;
+    let setup = CaseSetup::new("preset paper", preset::PAPER, &[]).unwrap();
+    let keys = key_paths(&["run.beta0_deg"]).unwrap();
+    for beta0 in [10.0, 45.0, 60.0] {
+        let case = setup.run_metrics(&keys, &[beta0]).unwrap();
+        let (_, run) = setup.configure(&keys, &[beta0]).unwrap().inputs().unwrap();
+        let response = SimulatedResponse {
+            model: &case.model,
+            wind: &run.wind,
+            trajectory: &case.simulation.trajectory,
+        };
+        let t = 7.3;
+        let s = response.signals(t);
+        assert_eq!(s.beta.to_bits(), response.beta(t).to_bits());
+        assert_eq!(s.yaw_n_m.to_bits(), response.yaw_moments(t).0.to_bits());
+        assert_eq!(
+            s.roll_moment_n_m.to_bits(),
+            response.roll_moment(t).to_bits()
+        );
+        let fast = measure(&response, &run.metrics);
+        let plain = measure(&OneByOne(response), &run.metrics);
+        assert_eq!(fast, case.simulation.metrics);
+        for (name, (a, b)) in aerostab::metrics::Metrics::NAMES
+            .iter()
+            .zip(fast.values().iter().zip(plain.values()))
+        {
+            assert!(a.is_some(), "{name} absent at β0 = {beta0}°");
+            assert_eq!(
+                a.map(f64::to_bits),
+                b.map(f64::to_bits),
+                "{name} at β0 = {beta0}°"
+            );
+        }
+    }
+}

@@ -75,37 +75,101 @@ fn bisect(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64, tol: f64) -> f64 {
 /// A function that starts at exactly zero (a rate at rest, say) does not
 /// count the start as a crossing; a zero later on the grid counts once.
 pub fn crossings(grid: &[f64], f: &dyn Fn(f64) -> f64) -> Vec<Crossing> {
-    let mut out = Vec::new();
-    let Some(&first) = grid.first() else {
-        return out;
-    };
-    let mut prev_t = first;
-    let mut prev_f = f(first);
-    for &t in &grid[1..] {
-        let ft = f(t);
-        if !ft.is_finite() || !prev_f.is_finite() {
-            prev_t = t;
-            prev_f = ft;
-            continue;
-        }
-        if prev_f != 0.0 && ft != 0.0 && (prev_f < 0.0) != (ft < 0.0) {
-            out.push(Crossing {
-                t_s: refine_root(f, prev_t, t),
-                rising: prev_f < 0.0,
-            });
-        } else if ft == 0.0 && prev_f != 0.0 {
-            out.push(Crossing {
-                t_s: t,
-                rising: prev_f < 0.0,
-            });
-        }
-        // Carry the last non-zero value so that a zero on the grid is seen once.
-        if ft != 0.0 {
-            prev_f = ft;
-        }
-        prev_t = t;
+    Scan::new(grid, |i| f(grid[i]), f).collect()
+}
+
+/// As [`crossings`], with `values[i] = f(grid[i])` already evaluated (a
+/// scan of several functions of one state evaluates the state once per grid
+/// point); `f` is called only to refine a bracketed root. The crossings are
+/// those of [`crossings`] bit for bit when the values are `f`'s own.
+pub fn crossings_of(grid: &[f64], values: &[f64], f: &dyn Fn(f64) -> f64) -> Vec<Crossing> {
+    debug_assert_eq!(grid.len(), values.len());
+    Scan::new(grid, |i| values[i], f).collect()
+}
+
+/// The crossings of [`crossings`] one at a time, each bracket refined only
+/// when it is asked for: a metric that needs the first crossing (after some
+/// time) scans and refines no further than that.
+pub struct Scan<'a, V: FnMut(usize) -> f64> {
+    grid: &'a [f64],
+    /// f at grid point i (`f(grid[i])`, or a value already computed).
+    value: V,
+    f: &'a dyn Fn(f64) -> f64,
+    /// The next grid point to look at.
+    next: usize,
+    prev_t: f64,
+    /// The last non-zero value seen (or the last non-finite one).
+    prev_f: f64,
+}
+
+impl<'a, V: FnMut(usize) -> f64> Scan<'a, V> {
+    /// A scan of the whole grid.
+    pub fn new(grid: &'a [f64], value: V, f: &'a dyn Fn(f64) -> f64) -> Self {
+        Self::from_index(grid, value, f, 0)
     }
-    out
+
+    /// A scan that yields the crossings of [`Scan::new`] from the first bracket
+    /// ending after `t_s` on, so every crossing later than `t_s` (and perhaps
+    /// one just before it: filter by time), without evaluating the grid
+    /// before it.
+    pub fn after(grid: &'a [f64], value: V, f: &'a dyn Fn(f64) -> f64, t_s: f64) -> Self {
+        // The last grid point at or before t_s: the left end of that bracket.
+        let start = grid.partition_point(|&g| g <= t_s).saturating_sub(1);
+        Self::from_index(grid, value, f, start)
+    }
+
+    fn from_index(grid: &'a [f64], mut value: V, f: &'a dyn Fn(f64) -> f64, start: usize) -> Self {
+        // A full scan carries the last non-zero value forward: step back over
+        // exact zeros to the point whose value a full scan would carry here.
+        let mut i = start.min(grid.len().saturating_sub(1));
+        let mut v = if grid.is_empty() { 0.0 } else { value(i) };
+        while v == 0.0 && i > 0 {
+            i -= 1;
+            v = value(i);
+        }
+        Self {
+            grid,
+            value,
+            f,
+            next: i + 1,
+            prev_t: grid.get(i).copied().unwrap_or(0.0),
+            prev_f: v,
+        }
+    }
+}
+
+impl<V: FnMut(usize) -> f64> Iterator for Scan<'_, V> {
+    type Item = Crossing;
+
+    fn next(&mut self) -> Option<Crossing> {
+        while self.next < self.grid.len() {
+            let t = self.grid[self.next];
+            let ft = (self.value)(self.next);
+            self.next += 1;
+            let (prev_t, prev_f) = (self.prev_t, self.prev_f);
+            self.prev_t = t;
+            if !ft.is_finite() || !prev_f.is_finite() {
+                self.prev_f = ft;
+                continue;
+            }
+            // Carry the last non-zero value so that a zero on the grid is seen once.
+            if ft != 0.0 {
+                self.prev_f = ft;
+            }
+            if prev_f != 0.0 && ft != 0.0 && (prev_f < 0.0) != (ft < 0.0) {
+                return Some(Crossing {
+                    t_s: refine_root(self.f, prev_t, t),
+                    rising: prev_f < 0.0,
+                });
+            } else if ft == 0.0 && prev_f != 0.0 {
+                return Some(Crossing {
+                    t_s: t,
+                    rising: prev_f < 0.0,
+                });
+            }
+        }
+        None
+    }
 }
 
 #[cfg(test)]
@@ -134,5 +198,35 @@ mod tests {
         // sin t = 0 at t = 0 (ignored) and at π (one crossing in [0, 5]).
         assert_eq!(found.len(), 1);
         assert!((found[0].t_s - std::f64::consts::PI).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_scan_after_a_time_yields_the_full_scans_later_crossings() {
+        // A function with exact zeros on the grid (one carried over three grid
+        // points), a non-finite stretch, and ordinary sign changes: the scan
+        // that starts at any time gives the full scan's crossings after it.
+        let grid: Vec<f64> = (0..=60).map(|i| i as f64 * 0.25).collect();
+        let f = |t: f64| {
+            if (5.0..=5.5).contains(&t) {
+                0.0
+            } else if (9.9..10.1).contains(&t) {
+                f64::NAN
+            } else {
+                (1.3 * t).sin() - 0.2
+            }
+        };
+        let full = crossings(&grid, &f);
+        assert!(full.len() >= 5);
+        for k in 0..grid.len() {
+            for t_s in [grid[k], grid[k] + 0.1] {
+                let values = |i: usize| f(grid[i]);
+                let later: Vec<Crossing> = Scan::after(&grid, values, &f, t_s)
+                    .filter(|c| c.t_s > t_s)
+                    .collect();
+                let expected: Vec<Crossing> =
+                    full.iter().copied().filter(|c| c.t_s > t_s).collect();
+                assert_eq!(later, expected, "after {t_s}");
+            }
+        }
     }
 }

@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use crate::events::{Crossing, crossings};
+use crate::events::{Crossing, Scan};
 
 /// A response as continuous functions of time. Angles in rad, rates in rad/s,
 /// moments in N·m. Implemented by a simulation, and by analytic signals in tests.
@@ -25,6 +25,36 @@ pub trait Response {
     fn roll_moment(&self, t: f64) -> f64;
     /// The quasi-static roll of stage II (Eq. 28), if the roll has a restoring stiffness.
     fn quasi_static_roll(&self, t: f64) -> Option<f64>;
+
+    /// The signals the metrics scan, at one time: each field equal, bit for
+    /// bit, to its own function above. The default calls them one by one; a
+    /// simulation evaluates its state and moments once for all of them.
+    fn signals(&self, t: f64) -> Signals {
+        let (yaw_n_m, yaw_damping_n_m) = self.yaw_moments(t);
+        Signals {
+            beta: self.beta(t),
+            beta_rate: self.beta_rate(t),
+            roll: self.roll(t),
+            roll_rate: self.roll_rate(t),
+            yaw_n_m,
+            yaw_damping_n_m,
+            roll_moment_n_m: self.roll_moment(t),
+        }
+    }
+}
+
+/// The values of a [`Response`]'s functions at one time (rad, rad/s, N·m).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Signals {
+    pub beta: f64,
+    pub beta_rate: f64,
+    pub roll: f64,
+    pub roll_rate: f64,
+    /// N_Λ and N_d of [`Response::yaw_moments`].
+    pub yaw_n_m: f64,
+    pub yaw_damping_n_m: f64,
+    /// L_Λ of [`Response::roll_moment`].
+    pub roll_moment_n_m: f64,
 }
 
 /// How the metrics are measured.
@@ -278,24 +308,42 @@ impl Metrics {
 /// Central-difference step for derivatives of derived signals, s.
 const DIFF_STEP_S: f64 = 1e-4;
 
+/// The crossings of f on the grid, with its grid values read from the
+/// signals there by `of`, each refined (by `f`) only when it is asked for.
+fn scan<'a>(
+    grid: &'a [f64],
+    on_grid: &'a [Signals],
+    of: impl Fn(&Signals) -> f64 + 'a,
+    f: &'a dyn Fn(f64) -> f64,
+) -> Scan<'a, impl FnMut(usize) -> f64 + 'a> {
+    Scan::new(grid, move |i| of(&on_grid[i]), f)
+}
+
 /// Measures every metric of `response` (docs/model.md §7).
+///
+/// The response is evaluated once per scan-grid point ([`Response::signals`]);
+/// each function is called again only inside a bracket, to refine its root,
+/// and only for the crossings a metric reads (the first one after a time is
+/// found without refining the rest).
 pub fn measure(response: &dyn Response, settings: &MetricSettings) -> Metrics {
     let (t0, t_end) = response.span();
     let grid = response.scan_grid();
+    let on_grid: Vec<Signals> = grid.iter().map(|&t| response.signals(t)).collect();
+    let on_grid = on_grid.as_slice();
     let mut m = Metrics::default();
-    let after = |cs: Vec<Crossing>, t: f64| -> Vec<Crossing> {
-        cs.into_iter().filter(|c| c.t_s > t + 1e-9).collect()
-    };
+    let later = |t: f64| move |c: &Crossing| c.t_s > t + 1e-9;
 
     // Yaw.
     let beta0 = response.beta(t0);
     if beta0 != 0.0 {
         let beta = |t: f64| response.beta(t);
-        m.t_psi_d_s = crossings(&grid, &beta).first().map(|c| c.t_s);
+        m.t_psi_d_s = scan(&grid, on_grid, |s| s.beta, &beta)
+            .next()
+            .map(|c| c.t_s);
         if let Some(td) = m.t_psi_d_s {
-            let extrema = after(crossings(&grid, &|t| response.beta_rate(t)), td);
-            if let Some((t, b)) = extrema
-                .iter()
+            let beta_rate = |t: f64| response.beta_rate(t);
+            if let Some((t, b)) = scan(&grid, on_grid, |s| s.beta_rate, &beta_rate)
+                .filter(later(td))
                 .map(|c| (c.t_s, response.beta(c.t_s).abs()))
                 .max_by(|a, b| a.1.total_cmp(&b.1))
             {
@@ -305,35 +353,46 @@ pub fn measure(response: &dyn Response, settings: &MetricSettings) -> Metrics {
         }
         let band = settings.settling_fraction * beta0.abs();
         if response.beta(t_end).abs() <= band {
-            let upper = crossings(&grid, &|t| response.beta(t) - band);
-            let lower = crossings(&grid, &|t| response.beta(t) + band);
-            let last = upper.iter().chain(&lower).map(|c| c.t_s).reduce(f64::max);
+            let above = |t: f64| response.beta(t) - band;
+            let below = |t: f64| response.beta(t) + band;
+            let upper = scan(&grid, on_grid, move |s| s.beta - band, &above);
+            let lower = scan(&grid, on_grid, move |s| s.beta + band, &below);
+            let last = upper.chain(lower).map(|c| c.t_s).reduce(f64::max);
             m.t_psi_s_s = Some(last.unwrap_or(t0));
         }
         // Line A: |N_d| − |N_Λ| rises through 0.
-        let gap = |t: f64| {
+        let gap = |n: f64, d: f64| d.abs() - n.abs();
+        let gap_at = |t: f64| {
             let (n, d) = response.yaw_moments(t);
-            d.abs() - n.abs()
+            gap(n, d)
         };
-        m.stage_a_s = crossings(&grid, &gap)
-            .into_iter()
-            .find(|c| c.rising)
-            .map(|c| c.t_s);
+        m.stage_a_s = scan(
+            &grid,
+            on_grid,
+            |s| gap(s.yaw_n_m, s.yaw_damping_n_m),
+            &gap_at,
+        )
+        .find(|c| c.rising)
+        .map(|c| c.t_s);
         // Line B: N_Λ N_d rises through 0 after A.
         if let Some(a) = m.stage_a_s {
             let same_way = |t: f64| {
                 let (n, d) = response.yaw_moments(t);
                 n * d
             };
-            m.stage_b_s = after(crossings(&grid, &same_way), a)
-                .into_iter()
+            let values = move |i: usize| on_grid[i].yaw_n_m * on_grid[i].yaw_damping_n_m;
+            m.stage_b_s = Scan::after(&grid, values, &same_way, a)
+                .filter(later(a))
                 .find(|c| c.rising)
                 .map(|c| c.t_s);
         }
     }
 
     // Roll peak: the largest |φ| at an extremum or an end.
-    let roll_extrema = after(crossings(&grid, &|t| response.roll_rate(t)), t0);
+    let roll_rate = |t: f64| response.roll_rate(t);
+    let roll_extrema: Vec<Crossing> = scan(&grid, on_grid, |s| s.roll_rate, &roll_rate)
+        .filter(later(t0))
+        .collect();
     let candidates = roll_extrema
         .iter()
         .map(|c| c.t_s)
@@ -361,8 +420,9 @@ pub fn measure(response: &dyn Response, settings: &MetricSettings) -> Metrics {
                 (deviation(t + DIFF_STEP_S) - deviation(t - DIFF_STEP_S)) / (2.0 * DIFF_STEP_S)
             };
             let threshold = settings.oscillation_decay_fraction * amplitude;
-            m.stage_c_s = after(crossings(&grid, &deviation_rate), e2.t_s)
-                .into_iter()
+            let values = |i: usize| deviation_rate(grid[i]);
+            m.stage_c_s = Scan::after(&grid, values, &deviation_rate, e2.t_s)
+                .filter(later(e2.t_s))
                 .map(|c| c.t_s)
                 .find(|&t| deviation(t).abs() < threshold);
         }
@@ -370,9 +430,9 @@ pub fn measure(response: &dyn Response, settings: &MetricSettings) -> Metrics {
 
     // Line D: the aerodynamic roll moment has died away after C.
     if let Some(c) = m.stage_c_s {
-        let peak = grid
+        let peak = on_grid
             .iter()
-            .map(|&t| response.roll_moment(t).abs())
+            .map(|s| s.roll_moment_n_m.abs())
             .fold(0.0, f64::max);
         if peak > 0.0 {
             let level = settings.roll_moment_decay_fraction * peak;
@@ -380,8 +440,9 @@ pub fn measure(response: &dyn Response, settings: &MetricSettings) -> Metrics {
             m.stage_d_s = if below(c) >= 0.0 {
                 Some(c)
             } else {
-                after(crossings(&grid, &below), c)
-                    .into_iter()
+                let values = |i: usize| level - on_grid[i].roll_moment_n_m.abs();
+                Scan::after(&grid, values, &below, c)
+                    .filter(later(c))
                     .find(|x| x.rising)
                     .map(|x| x.t_s)
             };

@@ -14,11 +14,11 @@ use crate::aerodynamics::CoefficientId;
 use crate::aerostat::{Aerostat, InvalidValue};
 use crate::coefficients::RangePolicy;
 use crate::dynamics::{Derived, Model, ModelError, MomentBreakdown, State};
-use crate::events::crossings;
+use crate::events::crossings_of;
 use crate::integrator::{
     DenseTrajectory, IntegrationError, IntegrationStats, Method, System, integrate,
 };
-use crate::metrics::{MetricSettings, Metrics, Response, measure};
+use crate::metrics::{MetricSettings, Metrics, Response, Signals, measure};
 use crate::wind::Wind;
 
 /// The largest wind speed a run accepts, m/s: Mach 0.3 at 295.07 m/s, the
@@ -224,6 +224,19 @@ impl Response for SimulatedResponse<'_> {
     fn quasi_static_roll(&self, t: f64) -> Option<f64> {
         self.model
             .quasi_static_roll_rad(&self.wind.at(t), &self.trajectory.at(t))
+    }
+    fn signals(&self, t: f64) -> Signals {
+        let (wind, y) = (self.wind.at(t), self.trajectory.at(t));
+        let m = self.model.aero_moments(&wind, &y);
+        Signals {
+            beta: y[0] - wind.heading_rad,
+            beta_rate: y[1] - wind.heading_rate_rad_s,
+            roll: y[2],
+            roll_rate: y[3],
+            yaw_n_m: m.yaw_n_m,
+            yaw_damping_n_m: m.yaw_damping_n_m,
+            roll_moment_n_m: m.roll_n_m,
+        }
     }
 }
 
@@ -647,14 +660,12 @@ fn range_report(model: &Model, wind: &Wind, trajectory: &DenseTrajectory) -> Vec
         let distance = |x: f64| (x - hi).max(lo - x);
         let outside =
             |t: f64| distance(model.coefficient_arguments(&wind.at(t), &trajectory.at(t))[k]);
-        let max_excursion = on_grid
-            .iter()
-            .map(|x| distance(x[k]))
-            .fold(f64::NEG_INFINITY, f64::max);
+        let distances: Vec<f64> = on_grid.iter().map(|x| distance(x[k])).collect();
+        let max_excursion = distances.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         if max_excursion <= 0.0 {
             continue;
         }
-        let events = crossings(&grid, &outside);
+        let events = crossings_of(&grid, &distances, &outside);
         let mut time_outside = 0.0;
         let mut since = (outside(t0) > 0.0).then_some(t0);
         for e in &events {
