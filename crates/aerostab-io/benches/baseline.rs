@@ -1,6 +1,7 @@
 //! One baseline simulation of the `paper` preset (β0 = 45°, 10 m/s, 100 s,
 //! Dormand–Prince at rtol 1e-9): model build, integration, metrics and
-//! sampled output, as `aerostab simulate` does it — and its parts.
+//! sampled output, as `aerostab simulate` does it — and its parts, down to
+//! one evaluation of the right-hand side.
 
 use std::hint::black_box;
 
@@ -26,6 +27,17 @@ fn baseline(c: &mut Criterion) {
         b.iter(|| {
             let model = Model::new(black_box(&aerostat), run.pitch_rad).unwrap();
             black_box(simulate_model(&model, &rk4).unwrap())
+        })
+    });
+    let model = Model::new(&aerostat, run.pitch_rad).unwrap();
+    let y = [0.5, -0.01, 0.02, 0.003];
+    c.bench_function("Model::evaluate, one right-hand side", |b| {
+        b.iter(|| {
+            black_box(
+                model
+                    .evaluate(black_box(12.5), black_box(&y), &run.wind)
+                    .derivative,
+            )
         })
     });
     c.bench_function("model build and derived quantities", |b| {

@@ -1,8 +1,13 @@
 //! One case of a study: the configuration with some keys set to numbers,
 //! simulated, flattened to a row of numbers with fixed column names.
 
+use std::collections::VecDeque;
+use std::sync::{Arc, Mutex, OnceLock, PoisonError};
+
 use aerostab::Model;
+use aerostab::aerostat::Aerostat;
 use aerostab::dynamics::ModelError;
+use aerostab::layout::Layout;
 use aerostab::metrics::Metrics;
 use aerostab::simulation::{Output, Simulation, SimulationError, simulate_model_with};
 use thiserror::Error;
@@ -36,11 +41,56 @@ pub fn columns() -> Vec<String> {
 }
 
 /// A configuration to run cases of, parsed once.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct CaseSetup {
     loaded: LoadedConfig,
     fingerprint: String,
     origin: String,
+    /// The aerostats (and models) the latest cases built, by the values of
+    /// their keys that are not only the run's: cases that differ only in the
+    /// run reuse the hull, trim, mass properties and model.
+    built: Mutex<VecDeque<(Vec<u64>, Arc<Built>)>>,
+}
+
+impl Clone for CaseSetup {
+    fn clone(&self) -> Self {
+        Self {
+            loaded: self.loaded.clone(),
+            fingerprint: self.fingerprint.clone(),
+            origin: self.origin.clone(),
+            built: Mutex::default(),
+        }
+    }
+}
+
+/// How many aerostats a setup keeps: enough for every thread of a study to
+/// be at a design point of its own and one more besides.
+const BUILT_KEPT: usize = 16;
+
+/// The part of a case that depends on its aerostat's keys alone.
+#[derive(Debug)]
+struct Built {
+    /// The aerostat and its layout, or the key that refuses them (checked
+    /// before the run, as [`LoadedConfig::resolved`] does).
+    aerostat: Result<(Aerostat, Layout), ConfigError>,
+    /// The trimmed aerostat's model, found after the run is accepted (its
+    /// pitch is one of the aerostat's keys here).
+    model: OnceLock<Result<ModelParts, CaseError>>,
+}
+
+#[derive(Debug, Clone)]
+struct ModelParts {
+    model: Model,
+    payload_m: [f64; 3],
+    tether_point_m: [f64; 3],
+}
+
+/// True for a key that sets only the run (initial state, wind, integration,
+/// metrics), not the aerostat: every `run.*` key but the pitch, at which the
+/// aerostat is trimmed.
+fn sets_only_the_run(key: &KeyPath) -> bool {
+    let key = key.as_str();
+    key.starts_with("run.") && key != "run.pitch_deg"
 }
 
 /// Why a case did not run to the end.
@@ -90,6 +140,7 @@ impl CaseSetup {
             loaded,
             fingerprint: format!("{h:016x}"),
             origin: "--vary".to_owned(),
+            built: Mutex::default(),
         }
     }
 
@@ -155,15 +206,55 @@ impl CaseSetup {
         output: Output,
     ) -> Result<CaseOutcome, CaseError> {
         let loaded = self.configure(keys, values)?;
-        let (aerostat, run) = loaded.inputs()?;
-        let model = Model::new(&aerostat, run.pitch_rad)?;
-        let simulation = simulate_model_with(&model, &run, output)?;
+        // The checks of `LoadedConfig::inputs`, in its order: the aerostat's
+        // keys, the run's, then the trim, mass properties and model.
+        let built = self.built(keys, values, &loaded);
+        let (aerostat, layout) = built.aerostat.as_ref().map_err(Clone::clone)?;
+        let run = loaded.run()?;
+        let parts = built
+            .model
+            .get_or_init(|| {
+                let resolved = loaded.resolve(aerostat, layout, run.pitch_rad)?;
+                Ok(ModelParts {
+                    model: Model::new(&resolved.aerostat, run.pitch_rad)?,
+                    payload_m: resolved.aerostat.payload.position_m,
+                    tether_point_m: resolved.aerostat.tether.point_m,
+                })
+            })
+            .as_ref()
+            .map_err(Clone::clone)?;
+        let simulation = simulate_model_with(&parts.model, &run, output)?;
         Ok(CaseOutcome {
-            payload_m: aerostat.payload.position_m,
-            tether_point_m: aerostat.tether.point_m,
-            model,
+            payload_m: parts.payload_m,
+            tether_point_m: parts.tether_point_m,
+            model: parts.model.clone(),
             simulation,
         })
+    }
+
+    /// The aerostat of the case `keys = values` (configured as `loaded`):
+    /// one a recent case with the same aerostat keys built, or a new one.
+    fn built(&self, keys: &[KeyPath], values: &[f64], loaded: &LoadedConfig) -> Arc<Built> {
+        let id: Vec<u64> = keys
+            .iter()
+            .zip(values)
+            .filter(|(k, _)| !sets_only_the_run(k))
+            .map(|(_, v)| v.to_bits())
+            .collect();
+        let lock = || self.built.lock().unwrap_or_else(PoisonError::into_inner);
+        if let Some((_, b)) = lock().iter().find(|(k, _)| *k == id) {
+            return Arc::clone(b);
+        }
+        let built = Arc::new(Built {
+            aerostat: loaded.aerostat_inputs(),
+            model: OnceLock::new(),
+        });
+        let mut kept = lock();
+        if kept.len() == BUILT_KEPT {
+            kept.pop_front();
+        }
+        kept.push_back((id, Arc::clone(&built)));
+        built
     }
 }
 

@@ -308,6 +308,16 @@ impl Config {
     /// # Errors
     /// The first value that cannot be accepted, named by its key.
     pub fn to_inputs(&self) -> Result<(Aerostat, RunSpec, Layout), KeyError> {
+        let (aerostat, layout) = self.to_aerostat()?;
+        Ok((aerostat, self.to_run()?, layout))
+    }
+
+    /// The aerostat and its layout, in SI: every key but the run's, checked
+    /// in the order of [`Config::to_inputs`].
+    ///
+    /// # Errors
+    /// The first value of the aerostat that cannot be accepted, named by its key.
+    pub fn to_aerostat(&self) -> Result<(Aerostat, Layout), KeyError> {
         // The hull is built from these; check them first so that their own key is named.
         for (key, value) in [
             ("envelope.volume_m3", self.envelope.volume_m3),
@@ -464,19 +474,18 @@ impl Config {
                 }
             }
         }
-        let (aerostat, run) =
-            self.to_aerostat_and_run(cg_m, cb_m, j_psi, j_phi, layout.hull.as_ref())?;
-        Ok((aerostat, run, layout))
+        let aerostat = self.to_aerostat_with(cg_m, cb_m, j_psi, j_phi, layout.hull.as_ref())?;
+        Ok((aerostat, layout))
     }
 
-    fn to_aerostat_and_run(
+    fn to_aerostat_with(
         &self,
         cg_m: [f64; 3],
         cb_m: [f64; 3],
         j_psi_kg_m2: f64,
         j_phi_kg_m2: f64,
         hull: Option<&Hull>,
-    ) -> Result<(Aerostat, RunSpec), KeyError> {
+    ) -> Result<Aerostat, KeyError> {
         let a = &self.aero;
         let zero_angle = || Coefficient::zero(VariableUnit::Deg);
         let zero_rate = || Coefficient::zero(VariableUnit::DegS);
@@ -568,6 +577,14 @@ impl Config {
             },
         };
         aerostat.validate()?;
+        Ok(aerostat)
+    }
+
+    /// The run, in SI, every range checked ([`RunSpec::validate`]).
+    ///
+    /// # Errors
+    /// The first value of the run that cannot be accepted, named by its key.
+    pub fn to_run(&self) -> Result<RunSpec, KeyError> {
         let r = &self.run;
         let wind = Wind::steady(r.wind_speed_m_s, r.wind_heading_deg.to_radians()).map_err(
             |e| match e {
@@ -616,6 +633,6 @@ impl Config {
         };
         // The ranges of the run as a whole (tolerances, spans, output size).
         run.validate()?;
-        Ok((aerostat, run))
+        Ok(run)
     }
 }

@@ -8,7 +8,7 @@ use std::str::FromStr;
 use aerostab::aerostat::Aerostat;
 use aerostab::atmosphere::AtmosphereError;
 use aerostab::gas::GasError;
-use aerostab::layout::{LayoutError, Resolved, resolve};
+use aerostab::layout::{Layout, LayoutError, Resolved, resolve};
 use aerostab::simulation::RunSpec;
 use aerostab::trim::TrimError;
 use std::sync::Arc;
@@ -326,11 +326,45 @@ impl LoadedConfig {
     /// # Errors
     /// As [`LoadedConfig::inputs`].
     pub fn resolved(&self) -> Result<(Resolved, RunSpec), ConfigError> {
-        let (aerostat, run, layout) = self
-            .config
-            .to_inputs()
-            .map_err(|KeyError { key, message }| self.locator.error(&key, message))?;
-        let resolved = resolve(&aerostat, &layout, run.pitch_rad).map_err(|e| {
+        let (aerostat, layout) = self.aerostat_inputs()?;
+        let run = self.run()?;
+        Ok((self.resolve(&aerostat, &layout, run.pitch_rad)?, run))
+    }
+
+    /// The aerostat and its layout before trim and mass properties: every
+    /// key but the run's, checked.
+    ///
+    /// # Errors
+    /// The first value that is not allowed, located.
+    pub fn aerostat_inputs(&self) -> Result<(Aerostat, Layout), ConfigError> {
+        self.config
+            .to_aerostat()
+            .map_err(|KeyError { key, message }| self.locator.error(&key, message))
+    }
+
+    /// The run, in SI, checked.
+    ///
+    /// # Errors
+    /// The first value of the run that is not allowed, located.
+    pub fn run(&self) -> Result<RunSpec, ConfigError> {
+        self.config
+            .to_run()
+            .map_err(|KeyError { key, message }| self.locator.error(&key, message))
+    }
+
+    /// The layout of `aerostat` resolved at pitch θ: its trim and its mass
+    /// properties found.
+    ///
+    /// # Errors
+    /// A layout that cannot be resolved (no trim, a gas or atmosphere out of
+    /// range), located at the key it is about.
+    pub fn resolve(
+        &self,
+        aerostat: &Aerostat,
+        layout: &Layout,
+        pitch_rad: f64,
+    ) -> Result<Resolved, ConfigError> {
+        resolve(aerostat, layout, pitch_rad).map_err(|e| {
             if let LayoutError::Trim(TrimError::Forces(f)) = &e {
                 // Not one key's fault: the lift budget as a whole.
                 return ConfigError::At {
@@ -351,8 +385,7 @@ impl LoadedConfig {
                 _ => "inertia".into(),
             };
             self.locator.error(&key, e.to_string())
-        })?;
-        Ok((resolved, run))
+        })
     }
 }
 

@@ -142,6 +142,8 @@ pub struct Model {
     forces: StaticForces,
     aero: Aerodynamics,
     pitch_rad: f64,
+    /// cos θ, for the restoring moment of every evaluation.
+    cos_pitch: f64,
     air_density_kg_m3: f64,
     yaw_inertia: f64,
     roll_inertia: f64,
@@ -318,6 +320,7 @@ impl Model {
             forces,
             aero,
             pitch_rad,
+            cos_pitch: pitch_rad.cos(),
             air_density_kg_m3: rho,
             yaw_inertia,
             roll_inertia,
@@ -385,7 +388,9 @@ impl Model {
     pub fn evaluate(&self, t_s: f64, y: &State, wind: &Wind) -> Evaluation {
         let wind = wind.at(t_s);
         let aero = self.aero_moments(&wind, y);
-        let restoring = self.forces.restoring_roll_moment(self.pitch_rad, y[2]);
+        let restoring = self
+            .forces
+            .restoring_roll_moment_at_cos(self.cos_pitch, y[2]);
         let (n_phi, n_phi_rate, l_psi_rate) = self.coupling_at(wind.speed_m_s);
         // Right-hand sides without the I_xy acceleration terms.
         let yaw_rhs = aero.yaw_n_m + aero.yaw_damping_n_m + n_phi * y[2] + n_phi_rate * y[3];

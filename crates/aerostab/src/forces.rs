@@ -161,13 +161,19 @@ impl StaticForces {
     /// Eq. 10: the restoring roll moment L_r(φ, θ), exact in both angles:
     /// `−Σ F_i cos θ (y_i sin φ + z_i cos φ)`, N·m.
     pub fn restoring_roll_moment(&self, pitch_rad: f64, roll_rad: f64) -> f64 {
+        self.restoring_roll_moment_at_cos(pitch_rad.cos(), roll_rad)
+    }
+
+    /// [`StaticForces::restoring_roll_moment`] given cos θ (a model at a
+    /// fixed pitch computes it once), the same number to the bit.
+    pub fn restoring_roll_moment_at_cos(&self, cos_pitch: f64, roll_rad: f64) -> f64 {
         let (sp, cp) = roll_rad.sin_cos();
-        let ct = pitch_rad.cos();
-        -ct * self
-            .forces
-            .iter()
-            .map(|f| f.force_n * (f.point_body_m[1] * sp + f.point_body_m[2] * cp))
-            .sum::<f64>()
+        -cos_pitch
+            * self
+                .forces
+                .iter()
+                .map(|f| f.force_n * (f.point_body_m[1] * sp + f.point_body_m[2] * cp))
+                .sum::<f64>()
     }
 
     /// dL_r/dφ at roll φ: `−cos θ Σ F_i (y_i cos φ − z_i sin φ)`, N·m/rad
