@@ -101,3 +101,54 @@ fn the_metrics_read_from_one_evaluation_per_grid_point_are_the_functions_own() {
         }
     }
 }
+
+#[test]
+fn cases_share_an_aerostat_only_when_its_keys_agree() {
+    // One setup runs the cases in an order that revisits design points; each
+    // row must be the row of a setup that has run nothing before (so built
+    // its aerostat for this case alone), to the bit. The payload mass and
+    // the pitch change the aerostat (net lift, cos θ in the roll stiffness),
+    // so a wrongly shared aerostat would show in those columns.
+    let shared = CaseSetup::new("preset paper", preset::PAPER, &[]).unwrap();
+    let keys = key_paths(&["payload.mass_kg", "run.pitch_deg", "run.beta0_deg"]).unwrap();
+    let cases = [
+        [528.0, 0.0, 45.0],
+        [528.0, 0.0, 20.0],
+        [600.0, 0.0, 20.0],
+        [528.0, 3.0, 20.0],
+        [528.0, 0.0, 30.0],
+        [600.0, 0.0, 45.0],
+    ];
+    let mut lifts = Vec::new();
+    for values in cases {
+        let fresh = CaseSetup::new("preset paper", preset::PAPER, &[]).unwrap();
+        let (a, b) = (
+            shared.run_metrics(&keys, &values).unwrap().row(),
+            fresh.run_metrics(&keys, &values).unwrap().row(),
+        );
+        for (x, y) in a.iter().zip(&b) {
+            assert_eq!(x.map(f64::to_bits), y.map(f64::to_bits), "{values:?}");
+        }
+        lifts.push((a[12], a[17]));
+    }
+    // Net lift falls by the added payload weight; the pitch moves the trim
+    // and turns the restoring moment (so a shared aerostat would show).
+    let g = 9.80665;
+    let (l528, l600) = (lifts[0].0.unwrap(), lifts[2].0.unwrap());
+    assert!((l528 - l600 - 72.0 * g).abs() < 1e-6 * l528, "{l528} {l600}");
+    let (k0, k3) = (lifts[1].1.unwrap(), lifts[3].1.unwrap());
+    assert!((k3 - k0).abs() > 1e-6 * k0, "{k0} {k3}");
+
+    // A bad aerostat key is reported before a bad run key, as a setup that
+    // builds the aerostat anew reports it, and again when the case repeats.
+    let bad = [-5.0, 0.0, 500.0];
+    let fresh = CaseSetup::new("preset paper", preset::PAPER, &[]).unwrap();
+    let expected = fresh.run(&keys, &bad).unwrap_err().to_string();
+    assert!(expected.contains("payload.mass_kg"), "{expected}");
+    for _ in 0..2 {
+        assert_eq!(shared.run(&keys, &bad).unwrap_err().to_string(), expected);
+    }
+    // A bad run key with a good aerostat names the run key.
+    let message = shared.run(&keys, &[528.0, 0.0, 500.0]).unwrap_err().to_string();
+    assert!(message.contains("run.beta0_deg"), "{message}");
+}
