@@ -135,7 +135,10 @@ fn cases_share_an_aerostat_only_when_its_keys_agree() {
     // and turns the restoring moment (so a shared aerostat would show).
     let g = 9.80665;
     let (l528, l600) = (lifts[0].0.unwrap(), lifts[2].0.unwrap());
-    assert!((l528 - l600 - 72.0 * g).abs() < 1e-6 * l528, "{l528} {l600}");
+    assert!(
+        (l528 - l600 - 72.0 * g).abs() < 1e-6 * l528,
+        "{l528} {l600}"
+    );
     let (k0, k3) = (lifts[1].1.unwrap(), lifts[3].1.unwrap());
     assert!((k3 - k0).abs() > 1e-6 * k0, "{k0} {k3}");
 
@@ -149,6 +152,9 @@ fn cases_share_an_aerostat_only_when_its_keys_agree() {
         assert_eq!(shared.run(&keys, &bad).unwrap_err().to_string(), expected);
     }
     // A bad run key with a good aerostat names the run key.
-    let message = shared.run(&keys, &[528.0, 0.0, 500.0]).unwrap_err().to_string();
+    let message = shared
+        .run(&keys, &[528.0, 0.0, 500.0])
+        .unwrap_err()
+        .to_string();
     assert!(message.contains("run.beta0_deg"), "{message}");
 }

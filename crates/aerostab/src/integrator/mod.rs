@@ -1,14 +1,17 @@
 //! Time integration of the four-state lateral model: adaptive Dormand–Prince
-//! 5(4) and fixed-step classical Runge–Kutta 4, both from the maintained
-//! `differential-equations` crate, wrapped so that every accepted step leaves
-//! a dense-output record behind ([`DenseTrajectory`]).
+//! 5(4) and fixed-step classical Runge–Kutta 4, wrapped so that every
+//! accepted step leaves a dense-output record behind ([`DenseTrajectory`]).
+//! RK4 is the maintained `differential-equations` crate's; Dormand–Prince is
+//! that crate's `dopri5` written out operation for operation (`dopri5.rs`,
+//! which says why), checked against it bit for bit, and the crate's own
+//! stepper stays available as [`Stepper::Crate`].
 //!
-//! Each accepted step stores the solver's own continuous extension sampled at
-//! five equally spaced nodes. Dormand–Prince's dense output (Hairer's `contd5`)
-//! is a polynomial of degree 4 in the step fraction, and RK4's Hermite
-//! interpolant one of degree 3, so the quartic through the five nodes *is* the
-//! solver's interpolant: nothing is lost by storing it this way, and the
-//! trajectory can be evaluated anywhere after the run.
+//! Each accepted step stores the solver's continuous extension sampled at
+//! five equally spaced nodes. Both interpolants are cubic Hermite (the
+//! crate's Dormand–Prince dense output carries no fourth-degree term), so
+//! the quartic through the five nodes *is* the solver's interpolant: nothing
+//! is lost by storing it this way, and the trajectory can be evaluated
+//! anywhere after the run.
 //!
 //! Every run is bounded: it stores at most [`MAX_STEPS`] accepted steps. When
 //! the number of steps is known before integrating (RK4: duration / step;
@@ -26,6 +29,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use thiserror::Error;
 
 use crate::dynamics::State;
+
+mod dopri5;
 
 /// Number of dense-output nodes stored per step.
 const NODES: usize = 5;
@@ -332,6 +337,60 @@ struct Recorder<'a, M: FnMut(f64, &State) -> StopRequest> {
     monitor: &'a mut M,
 }
 
+impl<M: FnMut(f64, &State) -> StopRequest> Recorder<'_, M> {
+    /// Records the step from `t_prev` to `t_curr` (none at the initial point,
+    /// where the two are equal) from the solver's interpolant, then asks the
+    /// monitor. False when the run must stop here.
+    fn record(
+        &mut self,
+        t_prev: f64,
+        t_curr: f64,
+        y_curr: &State,
+        mut interpolate: impl FnMut(f64) -> Option<State>,
+    ) -> bool {
+        if y_curr.iter().any(|v| !v.is_finite()) {
+            self.failure = Some(IntegrationError::NonFinite {
+                t_s: t_curr,
+                state: *y_curr,
+            });
+            return false;
+        }
+        if y_curr.iter().any(|v| v.abs() > MAX_STATE) {
+            self.failure = Some(IntegrationError::Diverged {
+                t_s: t_curr,
+                state: *y_curr,
+            });
+            return false;
+        }
+        // The first call is the initial point (t_prev == t_curr): nothing to store.
+        if t_curr > t_prev {
+            if self.trajectory.steps.len() >= self.limit {
+                self.failure = Some(IntegrationError::TooManySteps {
+                    t_s: t_prev,
+                    state: self.trajectory.last(),
+                    limit: self.limit,
+                });
+                return false;
+            }
+            let mut nodes = [*y_curr; NODES];
+            for (i, node) in nodes.iter_mut().enumerate().take(NODES - 1) {
+                let t = t_prev + (t_curr - t_prev) * i as f64 / (NODES - 1) as f64;
+                if let Some(y) = interpolate(t) {
+                    *node = y;
+                }
+            }
+            self.trajectory
+                .steps
+                .push(DenseStep::through(t_prev, t_curr, &nodes));
+        }
+        if let Some(reason) = (self.monitor)(t_curr, y_curr) {
+            self.stopped = Some((t_curr, reason));
+            return false;
+        }
+        true
+    }
+}
+
 impl<M: FnMut(f64, &State) -> StopRequest> Solout<f64, State> for Recorder<'_, M> {
     fn solout<I>(
         &mut self,
@@ -345,55 +404,11 @@ impl<M: FnMut(f64, &State) -> StopRequest> Solout<f64, State> for Recorder<'_, M
     where
         I: Interpolation<f64, State> + ?Sized,
     {
-        if y_curr.iter().any(|v| !v.is_finite()) {
-            self.failure = Some(IntegrationError::NonFinite {
-                t_s: t_curr,
-                state: *y_curr,
-            });
-            return ControlFlag::Terminate;
+        if self.record(t_prev, t_curr, y_curr, |t| interpolator.interpolate(t).ok()) {
+            ControlFlag::Continue
+        } else {
+            ControlFlag::Terminate
         }
-        if y_curr.iter().any(|v| v.abs() > MAX_STATE) {
-            self.failure = Some(IntegrationError::Diverged {
-                t_s: t_curr,
-                state: *y_curr,
-            });
-            return ControlFlag::Terminate;
-        }
-        // The first call is the initial point (t_prev == t_curr): nothing to store.
-        if t_curr > t_prev {
-            if self.trajectory.steps.len() >= self.limit {
-                self.failure = Some(IntegrationError::TooManySteps {
-                    t_s: t_prev,
-                    state: self.trajectory.last(),
-                    limit: self.limit,
-                });
-                return ControlFlag::Terminate;
-            }
-            let mut nodes = [[0.0; 4]; NODES];
-            for (i, node) in nodes.iter_mut().enumerate() {
-                let t = if i == NODES - 1 {
-                    t_curr
-                } else {
-                    t_prev + (t_curr - t_prev) * i as f64 / (NODES - 1) as f64
-                };
-                *node = if i == NODES - 1 {
-                    *y_curr
-                } else {
-                    match interpolator.interpolate(t) {
-                        Ok(y) => y,
-                        Err(_) => *y_curr,
-                    }
-                };
-            }
-            self.trajectory
-                .steps
-                .push(DenseStep::through(t_prev, t_curr, &nodes));
-        }
-        if let Some(reason) = (self.monitor)(t_curr, y_curr) {
-            self.stopped = Some((t_curr, reason));
-            return ControlFlag::Terminate;
-        }
-        ControlFlag::Continue
     }
 }
 
@@ -431,12 +446,48 @@ pub fn integrate<S: System, M: FnMut(f64, &State) -> StopRequest>(
     method: Method,
     monitor: &mut M,
 ) -> Result<Integration, IntegrationError> {
-    integrate_bounded(system, y0, t0, t1, method, monitor, MAX_STEPS)
+    integrate_bounded(
+        system,
+        (t0, y0),
+        t1,
+        method,
+        monitor,
+        MAX_STEPS,
+        Stepper::Written,
+    )
+}
+
+/// Which implementation takes the Dormand–Prince steps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stepper {
+    /// The one written out here (`integrator/dopri5.rs`): the crate's
+    /// arithmetic, without its copies and its second evaluation at the start.
+    Written,
+    /// The `differential-equations` crate's `dopri5`: the reference the
+    /// written one is checked against.
+    Crate,
+}
+
+/// As [`integrate`], with the Dormand–Prince steps taken by `stepper` (RK4
+/// is the crate's either way): for comparing the two.
+///
+/// # Errors
+/// As [`integrate`].
+pub fn integrate_with<S: System, M: FnMut(f64, &State) -> StopRequest>(
+    stepper: Stepper,
+    system: &S,
+    (t0, y0): (f64, State),
+    t1: f64,
+    method: Method,
+    monitor: &mut M,
+) -> Result<Integration, IntegrationError> {
+    integrate_bounded(system, (t0, y0), t1, method, monitor, MAX_STEPS, stepper)
 }
 
 /// A derivative that is not finite at the start makes every trial step
-/// fail: refuse it at once rather than reject steps to the limit.
-fn check_start<S: System>(system: &S, t0: f64, y0: State) -> Result<(), IntegrationError> {
+/// fail: refuse it at once rather than reject steps to the limit. Gives the
+/// derivative at the start.
+fn check_start<S: System>(system: &S, t0: f64, y0: State) -> Result<State, IntegrationError> {
     let derivative = system.rhs(t0, &y0);
     if derivative.iter().any(|v| !v.is_finite()) && y0.iter().all(|v| v.is_finite()) {
         return Err(IntegrationError::NonFiniteDerivative {
@@ -445,19 +496,19 @@ fn check_start<S: System>(system: &S, t0: f64, y0: State) -> Result<(), Integrat
             derivative,
         });
     }
-    Ok(())
+    Ok(derivative)
 }
 
 /// As [`integrate`], storing at most `limit` steps ([`MAX_STEPS`] there; a
 /// small limit in tests).
 fn integrate_bounded<S: System, M: FnMut(f64, &State) -> StopRequest>(
     system: &S,
-    y0: State,
-    t0: f64,
+    (t0, y0): (f64, State),
     t1: f64,
     method: Method,
     monitor: &mut M,
     limit: usize,
+    stepper: Stepper,
 ) -> Result<Integration, IntegrationError> {
     if !t0.is_finite() || !t1.is_finite() || t1 <= t0 {
         return Err(IntegrationError::BadSettings {
@@ -495,6 +546,26 @@ fn integrate_bounded<S: System, M: FnMut(f64, &State) -> StopRequest>(
                         advice: "raise run.max_step_s or shorten run.duration_s",
                     });
                 }
+            }
+            if stepper == Stepper::Written {
+                let f0 = check_start(system, t0, y0)?;
+                let controls = dopri5::Controls {
+                    rtol,
+                    atol,
+                    max_step_s,
+                    initial_step_s,
+                    max_steps: limit.saturating_mul(2),
+                };
+                let counts = dopri5::integrate(system, (t0, y0, f0), t1, &controls, &mut recorder);
+                return finish(
+                    recorder,
+                    counts.map(|c| IntegrationStats {
+                        accepted_steps: c.accepted,
+                        rejected_steps: c.rejected,
+                        rhs_evaluations: c.evaluations,
+                    }),
+                    (t0, t1),
+                );
             }
             // The solver counts accepted and rejected steps; the recorder stops
             // at `limit` accepted ones.
@@ -535,24 +606,41 @@ fn integrate_bounded<S: System, M: FnMut(f64, &State) -> StopRequest>(
             solve_ode(&mut solver, &rhs, t0, t1, &y0, &mut recorder)
         }
     };
+    let stats = result
+        .map(|solution| IntegrationStats {
+            accepted_steps: solution.steps.accepted,
+            rejected_steps: solution.steps.rejected,
+            rhs_evaluations: solution.evals.function,
+        })
+        .map_err(|e| match e {
+            DeError::StepSize { t, y } => IntegrationError::StepSizeUnderflow { t_s: t, state: y },
+            DeError::MaxSteps { t, y } => IntegrationError::TooManySteps {
+                t_s: t,
+                state: y,
+                limit: match method {
+                    Method::DormandPrince { .. } => limit.saturating_mul(2),
+                    Method::Rk4 { .. } => limit,
+                },
+            },
+            DeError::Stiffness { t, y } => IntegrationError::StepSizeUnderflow { t_s: t, state: y },
+            other => IntegrationError::BadSettings {
+                message: format!("{other:?}"),
+            },
+        });
+    finish(recorder, stats, (t0, t1))
+}
+
+/// The integration the recorder holds, or why it failed: the recorder's own
+/// failure first, then the solver's.
+fn finish<M: FnMut(f64, &State) -> StopRequest>(
+    recorder: Recorder<'_, M>,
+    stats: Result<IntegrationStats, IntegrationError>,
+    (t0, t1): (f64, f64),
+) -> Result<Integration, IntegrationError> {
     if let Some(failure) = recorder.failure {
         return Err(failure);
     }
-    let solution = result.map_err(|e| match e {
-        DeError::StepSize { t, y } => IntegrationError::StepSizeUnderflow { t_s: t, state: y },
-        DeError::MaxSteps { t, y } => IntegrationError::TooManySteps {
-            t_s: t,
-            state: y,
-            limit: match method {
-                Method::DormandPrince { .. } => limit.saturating_mul(2),
-                Method::Rk4 { .. } => limit,
-            },
-        },
-        DeError::Stiffness { t, y } => IntegrationError::StepSizeUnderflow { t_s: t, state: y },
-        other => IntegrationError::BadSettings {
-            message: format!("{other:?}"),
-        },
-    })?;
+    let stats = stats?;
     let mut trajectory = recorder.trajectory;
     // The solver refuses a first step longer than the span and otherwise
     // takes at least one, but an empty trajectory must never pass for a
@@ -562,11 +650,7 @@ fn integrate_bounded<S: System, M: FnMut(f64, &State) -> StopRequest>(
             message: format!("no step was taken from {t0} s to {t1} s"),
         });
     }
-    trajectory.stats = IntegrationStats {
-        accepted_steps: solution.steps.accepted,
-        rejected_steps: solution.steps.rejected,
-        rhs_evaluations: solution.evals.function,
-    };
+    trajectory.stats = stats;
     Ok(Integration {
         trajectory,
         stopped: recorder.stopped,
@@ -846,12 +930,12 @@ mod tests {
         let run = |limit| {
             integrate_bounded(
                 &Decay(Default::default()),
-                [1.0, 0.0, 0.0, 0.0],
-                0.0,
+                (0.0, [1.0, 0.0, 0.0, 0.0]),
                 1.0,
                 Method::Rk4 { step_s: 0.01 },
                 &mut |_, _| None,
                 limit,
+                Stepper::Written,
             )
         };
         assert_eq!(run(101).unwrap().trajectory.len(), 100);
@@ -869,12 +953,12 @@ mod tests {
         let sys = Decay(Default::default());
         let err = integrate_bounded(
             &sys,
-            [1.0, 0.0, 0.0, 0.0],
-            0.0,
+            (0.0, [1.0, 0.0, 0.0, 0.0]),
             1000.0,
             dp5(None),
             &mut |_, _| None,
             50,
+            Stepper::Written,
         )
         .unwrap_err();
         match err {
