@@ -14,7 +14,12 @@
   creates under target/bench-venv.
 
 Prints the time per case and per evaluation of each and the ratios the
-speed targets are stated in. Usage: python3 benches/peers.py [N] [SCIPY_CASES]
+speed targets are stated in. Then two studies whose design changes: a
+payload-mass x β0 grid (each payload's hull, trim, mass properties and
+model built once for its β0 values) and the same number of cases zipped
+(payload and β0 together, so all of that is built anew in every case), both
+on one thread at the same tolerances.
+Usage: python3 benches/peers.py [N] [SCIPY_CASES]
 """
 import json
 import os
@@ -31,13 +36,16 @@ VENV = os.path.join(ROOT, "target", "bench-venv")
 SETTINGS = ["--set", "run.rtol=1e-8", "--set", "run.atol=1e-10"]
 
 
-def aerostab(n):
-    subprocess.run(["cargo", "build", "--release", "-q", "-p", "aerostab-cli"], cwd=ROOT, check=True)
-    binary = os.path.join(ROOT, "target", "release", "aerostab")
+BINARY = os.path.join(ROOT, "target", "release", "aerostab")
+
+
+def sweep_us_per_case(cases, varies, extra=()):
+    """The best of three runs of a one-thread sweep, in us per case."""
     out = tempfile.mkdtemp(prefix="aerostab-peers-")
+    args = [BINARY, "sweep", "--out", out, "--threads", "1", *SETTINGS, *extra]
+    for vary in varies:
+        args += ["--vary", vary]
     try:
-        args = [binary, "sweep", "--out", out, "--threads", "1",
-                "--vary", f"run.beta0_deg=linspace(1,60,{n})", *SETTINGS]
         best = float("inf")
         for _ in range(3):
             shutil.rmtree(out, ignore_errors=True)
@@ -46,13 +54,20 @@ def aerostab(n):
             best = min(best, time.perf_counter() - start)
     finally:
         shutil.rmtree(out, ignore_errors=True)
+    return best / cases * 1e6
+
+
+def aerostab(n):
+    subprocess.run(["cargo", "build", "--release", "-q", "-p", "aerostab-cli"], cwd=ROOT, check=True)
+    binary = BINARY
+    per_case = sweep_us_per_case(n, [f"run.beta0_deg=linspace(1,60,{n})"])
     evaluations = []
     for i in range(20):
         beta0 = 1 + 59 * i / 19
         report = subprocess.run([binary, "simulate", "--json", "--beta0-deg", str(beta0), *SETTINGS],
                                 check=True, capture_output=True, text=True).stdout
         evaluations.append(json.loads(report)["integration"]["rhs_evaluations"])
-    return best / n * 1e6, sum(evaluations) / len(evaluations)
+    return per_case, sum(evaluations) / len(evaluations)
 
 
 def c_reference(n):
@@ -101,6 +116,14 @@ def main():
     print(f"scipy / aerostab per case:         {py_us / ours:8.1f}x  (target >= 250)")
     print(f"aerostab / C per case:             {ours / c_us:8.2f}x")
     print(f"aerostab / C per evaluation:       {(ours / our_evals) / (c_us / c_evals):8.2f}x  (target <= 1.3)")
+    side = 55
+    payload = f"payload.mass_kg=linspace(450,650,{side})"
+    grid = sweep_us_per_case(side * side, [payload, f"run.beta0_deg=linspace(10,50,{side})"])
+    print(f"payload x β0 grid, {side} x {side}:       {grid:8.1f} us per case (target <= 150)")
+    cases = side * side
+    zipped = sweep_us_per_case(cases, [f"payload.mass_kg=linspace(450,650,{cases})",
+                                       f"run.beta0_deg=linspace(10,50,{cases})"], ["--zip"])
+    print(f"payload and β0 zipped, {cases} cases: {zipped:8.1f} us per case (a new aerostab in each)")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 //! `study.json`: what a study folder holds, checked before resuming.
 
 use std::fs;
-use std::io::Write;
+use std::io::{BufReader, BufWriter, Write};
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
@@ -11,18 +11,58 @@ use super::{Combine, MANIFEST_FILE, Plan, ROW_GROUP_ROWS, SweepError};
 /// The format tag written into every manifest.
 pub const MANIFEST_FORMAT: &str = "aerostab-study/1";
 
-/// One axis as recorded in the manifest. Values are kept as the text of Rust's
-/// `{}` format (shortest round trip), so reading them back is exact.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+/// One axis as recorded in the manifest. Values are written as the text of
+/// Rust's `{}` format (shortest round trip), so reading them back is exact.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ManifestAxis {
     pub key: String,
     /// The SPEC as given; informational only.
     pub spec: String,
-    pub values: Vec<String>,
+    #[serde(with = "shortest_text")]
+    pub values: Vec<f64>,
+}
+
+/// Numbers written as JSON strings in their shortest round-trip text, and
+/// read back one at a time: a study of 10⁶ cases holds its values once, as
+/// numbers, not as a million strings.
+mod shortest_text {
+    use std::fmt;
+
+    use serde::de::{Error, SeqAccess, Visitor};
+    use serde::{Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(values: &[f64], s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(values.iter().map(f64::to_string))
+    }
+
+    struct Texts;
+
+    impl<'de> Visitor<'de> for Texts {
+        type Value = Vec<f64>;
+
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str("a list of numbers written as strings")
+        }
+
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<f64>, A::Error> {
+            let mut out = Vec::with_capacity(seq.size_hint().unwrap_or(0));
+            while let Some(text) = seq.next_element::<std::borrow::Cow<'de, str>>()? {
+                out.push(
+                    text.parse()
+                        .map_err(|_| A::Error::custom(format!("`{text}` is not a number")))?,
+                );
+            }
+            Ok(out)
+        }
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+        d.deserialize_seq(Texts)
+    }
 }
 
 /// The content of `study.json`.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Manifest {
     pub format: String,
     pub combine: Combine,
@@ -47,7 +87,7 @@ impl Manifest {
                 .map(|a| ManifestAxis {
                     key: a.key().to_string(),
                     spec: a.spec().to_string(),
-                    values: a.values().iter().map(|v| format!("{v}")).collect(),
+                    values: a.values().to_vec(),
                 })
                 .collect(),
             columns: columns.to_vec(),
@@ -93,7 +133,9 @@ impl Manifest {
             ));
         } else {
             for (old, new) in self.axes.iter().zip(&now.axes) {
-                if old.values != new.values {
+                let bits =
+                    |a: &ManifestAxis| a.values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                if bits(old) != bits(new) {
                     out.push(format!(
                         "values of `{}` differ (study.json: `{}`, {} values; now: `{}`, {} values)",
                         old.key,
@@ -138,13 +180,18 @@ impl Manifest {
                 source,
             }
         };
-        let mut text = serde_json::to_string_pretty(self).expect("a manifest always serializes");
-        text.push('\n');
         let mut tmp = tempfile::Builder::new()
             .prefix(".study.json.")
             .tempfile_in(dir)
             .map_err(io("creating a temporary file for"))?;
-        tmp.write_all(text.as_bytes()).map_err(io("writing"))?;
+        // Streamed: the text of a large study's values is never held whole.
+        let mut out = BufWriter::new(tmp.as_file_mut());
+        serde_json::to_writer_pretty(&mut out, self)
+            .map_err(std::io::Error::from)
+            .map_err(io("writing"))?;
+        out.write_all(b"\n").map_err(io("writing"))?;
+        out.flush().map_err(io("writing"))?;
+        drop(out);
         tmp.as_file().sync_all().map_err(io("syncing"))?;
         tmp.persist(&path)
             .map_err(|e| e.error)
@@ -156,12 +203,12 @@ impl Manifest {
 /// Reads `dir/study.json`.
 pub fn read_manifest(dir: &Path) -> Result<Manifest, SweepError> {
     let path = dir.join(MANIFEST_FILE);
-    let text = fs::read_to_string(&path).map_err(|source| SweepError::Io {
+    let file = fs::File::open(&path).map_err(|source| SweepError::Io {
         action: "reading",
         path: path.clone(),
         source,
     })?;
-    serde_json::from_str(&text).map_err(|e| SweepError::Format {
+    serde_json::from_reader(BufReader::new(file)).map_err(|e| SweepError::Format {
         path,
         msg: format!("not a study manifest: {e}"),
     })

@@ -304,3 +304,34 @@ fn tear_inside_the_error_message_is_dropped() {
     assert_eq!((s.skipped, s.ran, s.failed), (11, 1, 2));
     assert_same_as(dir, &want);
 }
+
+/// The manifest writes each axis value as the text of its shortest round
+/// trip (the format of every study folder so far) and reads back the same
+/// bits, so a resumed study compares its values exactly.
+#[test]
+fn manifest_values_are_shortest_round_trip_text() {
+    let p = Plan::from_args(&["x=linspace(0.1,0.3,3)"], Combine::Grid).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let manifest = crate::sweep::Manifest::new(&p, &["c".to_owned()], "f");
+    manifest.write(tmp.path()).unwrap();
+    let text = read(&tmp.path().join(crate::sweep::MANIFEST_FILE));
+    let json: serde_json::Value = serde_json::from_slice(&text).unwrap();
+    let written: Vec<&str> = json["axes"][0]["values"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    let expected: Vec<String> = p.axes()[0]
+        .values()
+        .iter()
+        .map(|v| format!("{v}"))
+        .collect();
+    assert_eq!(written, expected);
+    assert_eq!(written[1], "0.2");
+    let back = crate::sweep::read_manifest(tmp.path()).unwrap();
+    assert!(back.differences(&manifest).is_empty());
+    let bits: Vec<u64> = back.axes[0].values.iter().map(|v| v.to_bits()).collect();
+    let original: Vec<u64> = p.axes()[0].values().iter().map(|v| v.to_bits()).collect();
+    assert_eq!(bits, original);
+}
