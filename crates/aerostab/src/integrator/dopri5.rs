@@ -9,8 +9,9 @@
 //! every preset and test model). It exists because the crate's generic
 //! stepper clones every stage vector and interpolant and evaluates the
 //! start twice: on the `paper` preset β0 sweep (3 000 cases, one thread)
-//! the integration's own share of the profile fell from 17 % to 6 % and the
-//! whole sweep from 0.78 s to 0.70 s with identical rows (README, "Speed").
+//! the stepper's own time (all but the right-hand side, by `perf`) fell
+//! from 0.14 s to 0.09 s and the whole sweep from 0.78 s to 0.70 s, with
+//! identical rows (README, "Benchmarks").
 //!
 //! The derivative at the new state is evaluated after each accepted step,
 //! as the crate does, rather than taken from the seventh stage: that stage
