@@ -12,7 +12,10 @@
 //! Models that make a wind history rather than read one live here too:
 //! [`synthetic`] ([`GustyWind`]), the gusts and heading wander of synthetic
 //! flight records; a model is sampled into a [`WindSeries`] to drive a run.
+//! [`dryden`] holds the Dryden turbulence of MIL-F-8785C (u, v and the
+//! rotary yaw gust r_g) as exactly sampled shaping filters.
 
+pub mod dryden;
 pub mod measured;
 pub mod synthetic;
 

@@ -1,0 +1,398 @@
+//! Dryden turbulence (MIL-F-8785C §3.7.2; MIL-HDBK-1797 gives the same
+//! spectra with L_u = 2 L_v): the longitudinal gust u_g, the lateral gust
+//! v_g and the rotary yaw gust r_g, as shaping filters driven by white noise
+//! and sampled exactly at any time step.
+//!
+//! A tethered aerostat holds station, so the frozen turbulence field is
+//! carried past it by the mean wind (Taylor's hypothesis): the speed V of the
+//! spectra is the mean wind speed, and the temporal spectra are, one-sided in
+//! ω (rad/s) with ∫₀^∞ Φ dω = σ²,
+//!
+//! - Φ_u(ω) = σ_u² (2 L_u / π V) / (1 + (L_u ω / V)²),
+//! - Φ_v(ω) = σ_v² (L_v / π V) (1 + 3 (L_v ω / V)²) / (1 + (L_v ω / V)²)²,
+//! - Φ_r(ω) = (ω / V)² / (1 + (3 b ω / π V)²) Φ_v(ω),
+//!
+//! with b the body's length along the flow: the standard defines r_g =
+//! −∂v_g/∂x for a wing of span b, averaging the gradient over the body; here
+//! the hull's length takes the span's place (docs/model.md §17).
+//!
+//! The filters are H_u(s) = σ_u √(2L_u/πV) / (1 + (L_u/V) s) and
+//! H_v(s) = σ_v √(L_v/πV) (1 + √3 (L_v/V) s) / (1 + (L_v/V) s)², driven by
+//! white noise of intensity π (so that |H|² is the one-sided spectrum), and
+//! r_g = −(1/V) s/(1 + τ s) v_g with τ = 3b/πV. Written as one linear system
+//! dx = A x dt + B dW, each is sampled exactly: over a step h,
+//! x_{k+1} = e^{Ah} x_k + w_k with w_k ~ N(0, Q_h), Q_h = ∫₀^h e^{As} B π Bᵀ
+//! e^{Aᵀs} ds (Van Loan's matrix exponential), and the first state is drawn
+//! from the stationary covariance P (A P + P Aᵀ + π B Bᵀ = 0). So the
+//! samples have the stationary statistics exactly whatever the step.
+
+use std::f64::consts::PI;
+
+use nalgebra::{DMatrix, DVector};
+use rand::Rng;
+use rand_distr::StandardNormal;
+use thiserror::Error;
+
+/// Metres in one foot (exact, by definition).
+const FT: f64 = 0.3048;
+/// Metres per second in one knot (exact, 1852 m per hour).
+const KNOT: f64 = 1852.0 / 3600.0;
+
+/// The altitude below which the low-altitude model holds, and above which
+/// the medium/high-altitude one does, m (MIL-F-8785C: 1000 ft and 2000 ft,
+/// linear between).
+pub const LOW_ALTITUDE_M: f64 = 1000.0 * FT;
+pub const HIGH_ALTITUDE_M: f64 = 2000.0 * FT;
+
+/// The medium/high-altitude scale length, L_u = L_v = 1750 ft, m.
+pub const HIGH_ALTITUDE_SCALE_M: f64 = 1750.0 * FT;
+
+/// The severity of a turbulence encounter: its probability of exceedance
+/// in MIL-F-8785C (light 10⁻², moderate 10⁻³, severe 10⁻⁵).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Severity {
+    Light,
+    Moderate,
+    Severe,
+}
+
+impl Severity {
+    /// The wind at 20 ft, W20, of the low-altitude model (MIL-F-8785C
+    /// §3.7.2.2: 15, 30 and 45 knots), m/s.
+    pub fn w20_m_s(self) -> f64 {
+        KNOT * match self {
+            Self::Light => 15.0,
+            Self::Moderate => 30.0,
+            Self::Severe => 45.0,
+        }
+    }
+
+    /// The row of [`POE_FT_S`] for this severity.
+    fn row(self) -> usize {
+        match self {
+            Self::Light => 2,
+            Self::Moderate => 3,
+            Self::Severe => 5,
+        }
+    }
+}
+
+/// MIL-F-8785C Figure 7: the medium/high-altitude turbulence intensity σ
+/// (ft/s) at the altitudes [`POE_ALTITUDE_FT`], one row per probability of
+/// exceedance 2·10⁻¹, 10⁻¹, 10⁻², 10⁻³, 10⁻⁴, 10⁻⁵, 10⁻⁶ (the table as
+/// JSBSim's `FGWinds` holds it).
+pub const POE_FT_S: [[f64; 12]; 7] = [
+    [3.2, 2.2, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [4.2, 3.6, 3.3, 1.6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [6.6, 6.9, 7.4, 6.7, 4.6, 2.7, 0.4, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [8.6, 9.6, 10.6, 10.1, 8.0, 6.6, 5.0, 4.2, 2.7, 0.0, 0.0, 0.0],
+    [
+        11.8, 13.0, 16.0, 15.1, 11.6, 9.7, 8.1, 8.2, 7.9, 4.9, 3.2, 2.1,
+    ],
+    [
+        15.6, 17.6, 23.0, 23.6, 22.1, 20.0, 16.0, 15.1, 12.1, 7.9, 6.2, 5.1,
+    ],
+    [
+        18.7, 21.5, 28.4, 30.2, 30.7, 31.0, 25.2, 23.1, 17.5, 10.7, 8.4, 7.2,
+    ],
+];
+
+/// The altitudes of [`POE_FT_S`], ft.
+pub const POE_ALTITUDE_FT: [f64; 12] = [
+    500.0, 1750.0, 3750.0, 7500.0, 15000.0, 25000.0, 35000.0, 45000.0, 55000.0, 65000.0, 75000.0,
+    80000.0,
+];
+
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum DrydenError {
+    #[error(
+        "the mean wind speed {speed_m_s} m/s must be finite and > 0: turbulence is carried by the wind"
+    )]
+    BadSpeed { speed_m_s: f64 },
+    #[error("the altitude {altitude_m} m must be finite and > 0")]
+    BadAltitude { altitude_m: f64 },
+    #[error("{what} = {value} must be finite and {allowed}")]
+    BadValue {
+        what: &'static str,
+        value: f64,
+        allowed: &'static str,
+    },
+}
+
+/// Intensities and scale lengths of the u and v gusts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Intensity {
+    pub sigma_u_m_s: f64,
+    pub sigma_v_m_s: f64,
+    pub scale_u_m: f64,
+    pub scale_v_m: f64,
+}
+
+/// Linear interpolation in a table (held at its ends).
+fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let i = xs.partition_point(|&t| t <= x);
+    if i == 0 {
+        return ys[0];
+    }
+    if i == xs.len() {
+        return ys[xs.len() - 1];
+    }
+    let f = (x - xs[i - 1]) / (xs[i] - xs[i - 1]);
+    ys[i - 1] + f * (ys[i] - ys[i - 1])
+}
+
+impl Intensity {
+    /// The standard's intensities and scale lengths at altitude h for a
+    /// severity: below 1000 ft the low-altitude model (L_u = L_v =
+    /// h/(0.177 + 0.000823 h)^1.2, σ_u = σ_v = 0.1 W20/(0.177 + 0.000823
+    /// h)^0.4, h in ft), above 2000 ft the medium/high-altitude one (L =
+    /// 1750 ft, σ from Figure 7), linear in altitude between.
+    ///
+    /// # Errors
+    /// A non-finite or non-positive altitude.
+    pub fn at_altitude(altitude_m: f64, severity: Severity) -> Result<Self, DrydenError> {
+        if !(altitude_m.is_finite() && altitude_m > 0.0) {
+            return Err(DrydenError::BadAltitude { altitude_m });
+        }
+        let low = |h_m: f64| {
+            let h = h_m / FT;
+            let d = 0.177 + 0.000823 * h;
+            let sigma = 0.1 * severity.w20_m_s() / d.powf(0.4);
+            let scale = h / d.powf(1.2) * FT;
+            (sigma, scale)
+        };
+        let high = |h_m: f64| {
+            let sigma = interpolate(&POE_ALTITUDE_FT, &POE_FT_S[severity.row()], h_m / FT) * FT;
+            (sigma, HIGH_ALTITUDE_SCALE_M)
+        };
+        let (sigma, scale) = if altitude_m <= LOW_ALTITUDE_M {
+            low(altitude_m)
+        } else if altitude_m >= HIGH_ALTITUDE_M {
+            high(altitude_m)
+        } else {
+            let f = (altitude_m - LOW_ALTITUDE_M) / (HIGH_ALTITUDE_M - LOW_ALTITUDE_M);
+            let (s0, l0) = low(LOW_ALTITUDE_M);
+            let (s1, l1) = high(HIGH_ALTITUDE_M);
+            (s0 + f * (s1 - s0), l0 + f * (l1 - l0))
+        };
+        Ok(Self {
+            sigma_u_m_s: sigma,
+            sigma_v_m_s: sigma,
+            scale_u_m: scale,
+            scale_v_m: scale,
+        })
+    }
+
+    /// The scale lengths of the standard at altitude h with σ given (m/s),
+    /// the same for u and v.
+    ///
+    /// # Errors
+    /// A bad altitude, or σ negative or not finite.
+    pub fn with_sigma(altitude_m: f64, sigma_m_s: f64) -> Result<Self, DrydenError> {
+        if !(sigma_m_s.is_finite() && sigma_m_s >= 0.0) {
+            return Err(DrydenError::BadValue {
+                what: "σ",
+                value: sigma_m_s,
+                allowed: ">= 0 m/s",
+            });
+        }
+        let scales = Self::at_altitude(altitude_m, Severity::Moderate)?;
+        Ok(Self {
+            sigma_u_m_s: sigma_m_s,
+            sigma_v_m_s: sigma_m_s,
+            ..scales
+        })
+    }
+}
+
+/// One gust component's shaping filter as a linear system dx = A x dt +
+/// B dW (W a standard Wiener process of intensity π), output y = C x.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Filter {
+    pub a: DMatrix<f64>,
+    pub b: DVector<f64>,
+    /// One output row per gust component the filter gives.
+    pub c: DMatrix<f64>,
+}
+
+/// The white-noise intensity that makes |H(iω)|² the one-sided spectrum.
+const INTENSITY: f64 = PI;
+
+impl Filter {
+    /// H_u: one state.
+    pub fn longitudinal(sigma_m_s: f64, scale_m: f64, speed_m_s: f64) -> Self {
+        let (l, v) = (scale_m, speed_m_s);
+        let gain = sigma_m_s * (2.0 * l / (PI * v)).sqrt();
+        Self {
+            a: DMatrix::from_element(1, 1, -v / l),
+            b: DVector::from_element(1, 1.0),
+            c: DMatrix::from_element(1, 1, gain * v / l),
+        }
+    }
+
+    /// H_v and the rotary gust r_g = −(1/V) s/(1 + τ s) v_g, τ = 3b/(πV):
+    /// three states (the two of H_v in controllable form, and z with
+    /// τ ż = v_g − z, so that s/(1 + τ s) v_g = (v_g − z)/τ). Outputs v_g and r_g.
+    pub fn lateral(sigma_m_s: f64, scale_m: f64, speed_m_s: f64, body_length_m: f64) -> Self {
+        let (l, v) = (scale_m, speed_m_s);
+        let gain = sigma_m_s * (l / (PI * v)).sqrt();
+        // (1 + √3 T s)/(1 + T s)² with T = L/V: poles at −1/T (double).
+        // Controllable form of (b1 s + b0)/(s² + a1 s + a0) times the gain.
+        let t = l / v;
+        let (a1, a0) = (2.0 / t, 1.0 / (t * t));
+        let (b1, b0) = (3f64.sqrt() / t, 1.0 / (t * t));
+        let tau = 3.0 * body_length_m / (PI * v);
+        let mut a = DMatrix::zeros(3, 3);
+        a[(0, 1)] = 1.0;
+        a[(1, 0)] = -a0;
+        a[(1, 1)] = -a1;
+        // v_g = gain (b0 x0 + b1 x1); τ ż = v_g − z.
+        let cv = [gain * b0, gain * b1];
+        a[(2, 0)] = cv[0] / tau;
+        a[(2, 1)] = cv[1] / tau;
+        a[(2, 2)] = -1.0 / tau;
+        let mut c = DMatrix::zeros(2, 3);
+        c[(0, 0)] = cv[0];
+        c[(0, 1)] = cv[1];
+        // r_g = −(v_g − z)/(V τ).
+        c[(1, 0)] = -cv[0] / (v * tau);
+        c[(1, 1)] = -cv[1] / (v * tau);
+        c[(1, 2)] = 1.0 / (v * tau);
+        Self {
+            a,
+            b: DVector::from_column_slice(&[0.0, 1.0, 0.0]),
+            c,
+        }
+    }
+
+    /// The stationary state covariance P: A P + P Aᵀ + π B Bᵀ = 0, solved as
+    /// the linear system (I ⊗ A + A ⊗ I) vec P = −π vec(B Bᵀ).
+    pub fn stationary_covariance(&self) -> DMatrix<f64> {
+        let n = self.a.nrows();
+        let eye = DMatrix::<f64>::identity(n, n);
+        let kron = eye.kronecker(&self.a) + self.a.kronecker(&eye);
+        let q = &self.b * self.b.transpose() * INTENSITY;
+        let rhs = -DVector::from_column_slice(q.as_slice());
+        let vec_p = kron
+            .lu()
+            .solve(&rhs)
+            .unwrap_or_else(|| DVector::zeros(n * n));
+        let p = DMatrix::from_column_slice(n, n, vec_p.as_slice());
+        (&p + p.transpose()) * 0.5
+    }
+
+    /// The stationary covariance of the outputs, C P Cᵀ (the variances on the
+    /// diagonal: σ_u², or σ_v² and σ_r²).
+    pub fn output_covariance(&self) -> DMatrix<f64> {
+        &self.c * self.stationary_covariance() * self.c.transpose()
+    }
+
+    /// The exact transition over a step h: (e^{Ah}, Q_h), by Van Loan's
+    /// method: exp([[−A, πBBᵀ], [0, Aᵀ]] h) = [[·, G], [0, F]] gives
+    /// e^{Ah} = Fᵀ and Q_h = Fᵀ G.
+    pub fn transition(&self, step_s: f64) -> (DMatrix<f64>, DMatrix<f64>) {
+        let n = self.a.nrows();
+        let mut m = DMatrix::zeros(2 * n, 2 * n);
+        m.view_mut((0, 0), (n, n)).copy_from(&(-&self.a * step_s));
+        let q = &self.b * self.b.transpose() * (INTENSITY * step_s);
+        m.view_mut((0, n), (n, n)).copy_from(&q);
+        m.view_mut((n, n), (n, n))
+            .copy_from(&(self.a.transpose() * step_s));
+        let e = m.exp();
+        let f = e.view((n, n), (n, n)).transpose();
+        let g = e.view((0, n), (n, n)).into_owned();
+        let q_h = &f * g;
+        (f, (&q_h + q_h.transpose()) * 0.5)
+    }
+}
+
+/// A lower-triangular L with L Lᵀ = S for a covariance S (positive
+/// semi-definite): Cholesky, with a vanishing jitter where S is singular
+/// (a zero intensity gives S = 0 and L = 0).
+fn factor(s: &DMatrix<f64>) -> DMatrix<f64> {
+    let scale = s.diagonal().iter().copied().fold(0.0, f64::max);
+    if scale == 0.0 {
+        return DMatrix::zeros(s.nrows(), s.ncols());
+    }
+    let mut jitter = 0.0;
+    loop {
+        let m = s + DMatrix::identity(s.nrows(), s.ncols()) * jitter;
+        if let Some(c) = m.cholesky() {
+            return c.l();
+        }
+        jitter = if jitter == 0.0 {
+            1e-15 * scale
+        } else {
+            jitter * 10.0
+        };
+    }
+}
+
+/// A sampled realisation of one filter: its outputs at 0, h, 2h, …, one
+/// row per sample. The first state is drawn from the stationary
+/// covariance, so every sample has the stationary statistics.
+pub fn sample<R: Rng + ?Sized>(
+    filter: &Filter,
+    step_s: f64,
+    samples: usize,
+    rng: &mut R,
+) -> Vec<Vec<f64>> {
+    let n = filter.a.nrows();
+    let outputs = filter.c.nrows();
+    let (phi, q) = filter.transition(step_s);
+    let (l0, l) = (factor(&filter.stationary_covariance()), factor(&q));
+    let mut normals = vec![0.0; n];
+    let draw = |rng: &mut R, normals: &mut Vec<f64>| {
+        for z in normals.iter_mut() {
+            *z = rng.sample(StandardNormal);
+        }
+    };
+    draw(rng, &mut normals);
+    let mut x: Vec<f64> = (0..n)
+        .map(|i| (0..n).map(|j| l0[(i, j)] * normals[j]).sum())
+        .collect();
+    let mut next = vec![0.0; n];
+    let mut out = Vec::with_capacity(samples);
+    for _ in 0..samples {
+        out.push(
+            (0..outputs)
+                .map(|r| (0..n).map(|j| filter.c[(r, j)] * x[j]).sum())
+                .collect(),
+        );
+        draw(rng, &mut normals);
+        for (i, v) in next.iter_mut().enumerate() {
+            *v = (0..n)
+                .map(|j| phi[(i, j)] * x[j] + l[(i, j)] * normals[j])
+                .sum();
+        }
+        std::mem::swap(&mut x, &mut next);
+    }
+    out
+}
+
+/// Checks a speed, σ or a length for the filters.
+///
+/// # Errors
+/// A speed or length that is not finite and > 0.
+pub fn check_flow(speed_m_s: f64, scale_m: f64, body_length_m: f64) -> Result<(), DrydenError> {
+    if !(speed_m_s.is_finite() && speed_m_s > 0.0) {
+        return Err(DrydenError::BadSpeed { speed_m_s });
+    }
+    for (what, value) in [
+        ("the scale length", scale_m),
+        ("the body length", body_length_m),
+    ] {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(DrydenError::BadValue {
+                what,
+                value,
+                allowed: "> 0 m",
+            });
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;
