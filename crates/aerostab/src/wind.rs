@@ -13,14 +13,18 @@
 //! [`synthetic`] ([`GustyWind`]), the gusts and heading wander of synthetic
 //! flight records; a model is sampled into a [`WindSeries`] to drive a run.
 //! [`dryden`] holds the Dryden turbulence of MIL-F-8785C (u, v and the
-//! rotary yaw gust r_g) as exactly sampled shaping filters.
+//! rotary yaw gust r_g) as exactly sampled shaping filters, and
+//! [`composed`] ([`ComposedWind`]) a mean wind with steps, ramps, 1-cosine
+//! gusts and a turbulence record added.
 
+pub mod composed;
 pub mod dryden;
 pub mod measured;
 pub mod synthetic;
 
 use thiserror::Error;
 
+pub use composed::ComposedWind;
 pub use measured::WindSeries;
 pub use synthetic::GustyWind;
 
@@ -66,6 +70,8 @@ pub enum Wind {
     Steady { speed_m_s: f64, heading_rad: f64 },
     /// A sampled record, linearly interpolated, held constant beyond its ends.
     Series(WindSeries),
+    /// A mean wind with steps, ramps, gusts and turbulence added.
+    Composed(ComposedWind),
 }
 
 impl Wind {
@@ -95,6 +101,7 @@ impl Wind {
                 heading_rate_rad_s: 0.0,
             },
             Self::Series(series) => series.at(t_s),
+            Self::Composed(wind) => wind.at(t_s),
         }
     }
 
@@ -103,6 +110,7 @@ impl Wind {
         match self {
             Self::Steady { .. } => None,
             Self::Series(s) => s.closest_spacing_s(),
+            Self::Composed(w) => w.sample_spacing_s(),
         }
     }
 }

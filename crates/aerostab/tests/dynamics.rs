@@ -419,3 +419,57 @@ fn yaw_added_inertia_is_taken_about_the_tether_point() {
     assert!((d.hull_lambda55_kg_m2 / own - 1.0).abs() < 1e-12);
     assert!((d.fin_lambda55_kg_m2 / (1.5 * d.fin_lambda22_kg * 100.0) - 1.0).abs() < 1e-12);
 }
+
+#[test]
+fn a_turning_wind_is_followed_with_the_damping_lag() {
+    // ψ̈ + 2ζω ψ̇ + ω² (ψ − ψ_w) = 0 with the wind turning at a steady rate
+    // r (a ramp in heading): once the start has decayed the aerostat turns
+    // with it, lagging by β = −2ζ r / ω (the yaw damping acts on ψ̇ = r).
+    // The turn is a ramp of 5° over 10 s, then a 1-cosine turn back that
+    // leaves it at rest: the lag must then vanish.
+    use aerostab::wind::Wind;
+    use aerostab::wind::composed::{Change, ComposedWind, Shape};
+    let (omega, zeta) = (1.0, 0.5);
+    let (aerostat, _) = yaw_model(omega, zeta);
+    let model = Model::new(&aerostat, 5f64.to_radians()).unwrap();
+    let rate = 2f64.to_radians();
+    let turn = |start_s: f64, shape: Shape, heading_rad: f64| Change {
+        start_s,
+        shape,
+        speed_m_s: 0.0,
+        heading_rad,
+    };
+    let mut spec = run(10.0, 0.0, 160.0);
+    spec.wind = Wind::Composed(ComposedWind {
+        mean_speed_m_s: 10.0,
+        mean_heading_rad: 0.0,
+        changes: vec![
+            turn(0.0, Shape::Ramp { duration_s: 80.0 }, 80.0 * rate),
+            turn(
+                80.0,
+                Shape::OneMinusCosine { rise_s: 20.0 },
+                -10f64.to_radians(),
+            ),
+        ],
+        turbulence: None,
+    });
+    let sim = aerostab::simulation::simulate_model(&model, &spec).unwrap();
+    let beta = |t: f64| {
+        let wind = spec.wind.at(t);
+        sim.trajectory.at(t)[0] - wind.heading_rad
+    };
+    let lag = -2.0 * zeta * rate / omega;
+    for t in [60.0, 70.0, 79.0] {
+        assert!(
+            (beta(t) / lag - 1.0).abs() < 1e-9,
+            "t = {t}: {} vs {lag}",
+            beta(t)
+        );
+    }
+    // After the turn back the wind holds still: β decays as e^{−ζωt}.
+    assert!(
+        beta(160.0).abs() < 1e-12 + 1e-6 * lag.abs(),
+        "{}",
+        beta(160.0)
+    );
+}

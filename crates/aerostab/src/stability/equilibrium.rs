@@ -33,7 +33,7 @@ pub fn steady(wind: &Wind) -> Result<WindState, StabilityError> {
             heading_rad: *heading_rad,
             heading_rate_rad_s: 0.0,
         }),
-        Wind::Series(_) => Err(StabilityError::NotSteady),
+        Wind::Series(_) | Wind::Composed(_) => Err(StabilityError::NotSteady),
     }
 }
 
