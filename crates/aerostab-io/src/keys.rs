@@ -411,6 +411,41 @@ impl Settable for Vec<f64> {
     }
 }
 
+impl Settable for Vec<WindChangeConfig> {
+    fn set_at(&mut self, path: &Walk, value: &Value) -> Result<(), KeyPathError> {
+        match path.next() {
+            Some(Segment::Index(i)) => {
+                let len = self.len();
+                self.get_mut(*i)
+                    .ok_or_else(|| KeyPathError::OutOfRange {
+                        at: path.at(),
+                        len,
+                        index: *i,
+                    })?
+                    .set_at(&path.deeper(), value)
+            }
+            _ => Err(KeyPathError::WrongType {
+                expected: "an index: changes[N].speed_m_s",
+                given: format!("{value}"),
+            }),
+        }
+    }
+
+    fn number_at(&self, path: &Walk) -> Result<Option<f64>, KeyPathError> {
+        match path.next() {
+            Some(Segment::Index(i)) => self
+                .get(*i)
+                .ok_or_else(|| KeyPathError::OutOfRange {
+                    at: path.at(),
+                    len: self.len(),
+                    index: *i,
+                })?
+                .number_at(&path.deeper()),
+            _ => Ok(None),
+        }
+    }
+}
+
 impl Settable for Vec<PointMassConfig> {
     fn set_at(&mut self, path: &Walk, value: &Value) -> Result<(), KeyPathError> {
         match path.next() {
@@ -590,6 +625,8 @@ words!(
     YawAxisConfig,
     FinLayoutConfig,
     MomentReferenceConfig,
+    WindShapeConfig,
+    SeverityConfig,
     RangePolicy,
     VariableUnit,
     Interpolation,
@@ -644,7 +681,25 @@ impl Walk<'_> {
 
 table!(Config {
     environment, envelope, gas, payload, tether, inertia, added_mass, aero, coupling, run
-} optional { hull, trim, aero_geometry });
+} optional { hull, trim, aero_geometry, wind });
+table!(WindConfig { changes } optional { turbulence });
+table!(WindChangeConfig {
+    shape,
+    start_s,
+    duration_s,
+    gust_length_m,
+    speed_m_s,
+    heading_deg
+});
+table!(TurbulenceConfig {
+    severity,
+    sigma_m_s,
+    intensity,
+    scale_m,
+    body_length_m,
+    seed,
+    step_s
+});
 table!(AeroGeometryConfig {
     crossflow_drag,
     crossflow_efficiency,

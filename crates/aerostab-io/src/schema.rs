@@ -28,6 +28,10 @@ pub struct Config {
     pub coupling: CouplingConfig,
     #[serde(default)]
     pub run: RunConfig,
+    /// Changes and turbulence added to the run's mean wind
+    /// (`run.wind_speed_m_s` from `run.wind_heading_deg`); absent: the steady wind.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wind: Option<WindConfig>,
     /// The empirical factors of the component build-up (`aerostab aero`),
     /// each defaulting to its cited value (docs/model.md §20).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -414,6 +418,89 @@ pub struct CouplingConfig {
     pub n_phi_rate_n_m_s_per_rad: f64,
     #[serde(default)]
     pub l_psi_rate_n_m_s_per_rad: f64,
+}
+
+/// `[wind]`: what is added to the mean wind (docs/model.md §17).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WindConfig {
+    /// Steps, ramps and 1-cosine gusts in speed or heading, `[[wind.changes]]`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub changes: Vec<WindChangeConfig>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turbulence: Option<TurbulenceConfig>,
+}
+
+/// How a change unfolds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WindShapeConfig {
+    /// At once at `start_s`.
+    Step,
+    /// Linearly over `duration_s`.
+    Ramp,
+    /// MIL-F-8785C's discrete gust: (1 − cos(π τ/T))/2 over the rise time T
+    /// (`duration_s`, or `gust_length_m` over the mean speed), then held.
+    OneMinusCosine,
+    /// Up and back down: (1 − cos(2π τ/T))/2 over `duration_s` (or twice
+    /// `gust_length_m` over the mean speed).
+    OneMinusCosinePulse,
+}
+
+/// One `[[wind.changes]]` entry.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WindChangeConfig {
+    pub shape: WindShapeConfig,
+    pub start_s: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub duration_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gust_length_m: Option<f64>,
+    /// The full change of speed, m/s.
+    #[serde(default)]
+    pub speed_m_s: f64,
+    /// The full change of the heading the wind comes from, deg.
+    #[serde(default)]
+    pub heading_deg: f64,
+}
+
+/// A severity of MIL-F-8785C.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SeverityConfig {
+    Light,
+    Moderate,
+    Severe,
+}
+
+/// `[wind.turbulence]`: Dryden turbulence. Its intensity is one of
+/// `severity`, `sigma_m_s` or `intensity` (σ over the mean speed).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TurbulenceConfig {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub severity: Option<SeverityConfig>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_m_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub intensity: Option<f64>,
+    /// L_u = L_v, m; absent: the standard's at `environment.altitude_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale_m: Option<f64>,
+    /// The body length of the rotary gust, m; absent: `envelope.length_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub body_length_m: Option<f64>,
+    /// The seed of the realisation (a whole number ≥ 0).
+    #[serde(default)]
+    pub seed: f64,
+    /// The spacing of the sampled record, s.
+    #[serde(default = "default_turbulence_step")]
+    pub step_s: f64,
+}
+
+fn default_turbulence_step() -> f64 {
+    0.05
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

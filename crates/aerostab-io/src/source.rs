@@ -161,13 +161,16 @@ enum Segment {
 
 /// The byte span of the deepest part of `key` present in the document.
 fn span_of(doc: &toml_edit::Document<&str>, key: &str) -> Option<std::ops::Range<usize>> {
-    use toml_edit::{Item, Value};
+    use toml_edit::{Item, TableLike, Value};
     let mut item: &Item = doc.as_item();
+    // An entry of an array of tables (`[[wind.changes]]`), where the walk
+    // goes on by key.
+    let mut entry: Option<&dyn TableLike> = None;
     let mut best = None;
     for seg in segments(key) {
         match seg {
             Segment::Key(name) => {
-                let Some(table) = item.as_table_like() else {
+                let Some(table) = entry.take().or_else(|| item.as_table_like()) else {
                     break;
                 };
                 let (k, next) = match table.get_key_value(&name) {
@@ -178,6 +181,16 @@ fn span_of(doc: &toml_edit::Document<&str>, key: &str) -> Option<std::ops::Range
                 item = next;
             }
             Segment::Index(i) => {
+                if let Some(tables) = item.as_array_of_tables() {
+                    match tables.get(i) {
+                        Some(t) => {
+                            best = t.span().or(best);
+                            entry = Some(t);
+                            continue;
+                        }
+                        None => break,
+                    }
+                }
                 let Some(Value::Array(array)) = item.as_value() else {
                     break;
                 };

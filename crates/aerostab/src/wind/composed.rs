@@ -11,7 +11,11 @@
 
 use std::f64::consts::PI;
 
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
 use super::WindState;
+use super::dryden::{Filter, Intensity, sample};
 
 /// How a change of wind unfolds in time, from 0 before `start_s` to its
 /// full size.
@@ -101,6 +105,40 @@ pub struct Gusts {
 }
 
 impl TurbulenceRecord {
+    /// A Dryden realisation ([`crate::wind::dryden`]) at the mean speed V:
+    /// `samples` samples `step_s` apart from t = 0, u_g from the
+    /// longitudinal filter and then v_g and r_g from the lateral one, both
+    /// from one ChaCha8 stream seeded with `seed` (so a seed is one
+    /// realisation, whatever else runs beside it).
+    pub fn dryden(
+        intensity: &Intensity,
+        speed_m_s: f64,
+        body_length_m: f64,
+        step_s: f64,
+        samples: usize,
+        seed: u64,
+    ) -> Self {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let u = Filter::longitudinal(intensity.sigma_u_m_s, intensity.scale_u_m, speed_m_s);
+        let lateral = Filter::lateral(
+            intensity.sigma_v_m_s,
+            intensity.scale_v_m,
+            speed_m_s,
+            body_length_m,
+        );
+        let u_m_s = sample(&u, step_s, samples, &mut rng)
+            .iter()
+            .map(|x| x[0])
+            .collect();
+        let across = sample(&lateral, step_s, samples, &mut rng);
+        Self {
+            step_s,
+            u_m_s,
+            v_m_s: across.iter().map(|x| x[0]).collect(),
+            r_rad_s: across.iter().map(|x| x[1]).collect(),
+        }
+    }
+
     /// The gusts at t, linear between samples (held before 0 and after the end).
     pub fn at(&self, t_s: f64) -> Gusts {
         let n = self
