@@ -10,7 +10,7 @@ use aerostab_io::output::{timeseries_csv, write_atomic};
 use aerostab_io::{LoadedConfig, load};
 use serde_json::json;
 
-use crate::plot::{ResponseFigure, Series, StageLine, response_svg};
+use crate::plot::{ResponseFigure, Series, StageLine, WindInput, response_svg};
 use crate::report;
 use crate::{ConfigArgs, Failure, InspectArgs, SimulateArgs, read_source};
 
@@ -249,8 +249,16 @@ pub fn response_figure(
             .filter_map(|(label, t)| t.map(|t_s| StageLine { label, t_s }))
             .collect::<Vec<_>>()
     };
+    let wind_speed = column(|s| s.wind_speed_m_s);
+    let wind_heading = column(|s| s.wind_heading_deg);
+    let varies = |v: &[f64]| v.iter().any(|x| *x != v[0]);
+    let wind = (varies(&wind_speed) || varies(&wind_heading)).then(|| WindInput {
+        speed_m_s: &wind_speed,
+        heading_deg: &wind_heading,
+    });
     let title = format!("Step response, {name}: β0 = {beta0_deg}°");
     let figure = ResponseFigure {
+        wind,
         title: &title,
         t_s: &t,
         yaw_deg: &beta,

@@ -63,8 +63,9 @@ fn write_synced(
     Ok(())
 }
 
-/// The header of `timeseries.csv`: time, attitude, rates and every moment term (N·m).
-pub const TIMESERIES_HEADER: [&str; 13] = [
+/// The header of `timeseries.csv`: time, attitude, rates, every moment term
+/// (N·m), and the wind the aerostat saw with the turbulence in it.
+pub const TIMESERIES_HEADER: [&str; 18] = [
     "t_s",
     "yaw_deg",
     "beta_deg",
@@ -78,6 +79,11 @@ pub const TIMESERIES_HEADER: [&str; 13] = [
     "roll_damping_n_m",
     "restoring_n_m",
     "roll_coupling_n_m",
+    "wind_speed_m_s",
+    "wind_heading_deg",
+    "gust_u_m_s",
+    "gust_v_m_s",
+    "gust_r_deg_s",
 ];
 
 /// The samples of a run as CSV text.
@@ -103,6 +109,11 @@ pub fn timeseries_csv(samples: &[Sample]) -> Result<Vec<u8>, csv::Error> {
             m.roll_damping_n_m,
             m.restoring_n_m,
             m.roll_coupling_n_m,
+            s.wind_speed_m_s,
+            s.wind_heading_deg,
+            s.gust_u_m_s,
+            s.gust_v_m_s,
+            s.gust_r_deg_s,
         ];
         w.write_record(row.iter().map(|v| format!("{v}")))?;
     }

@@ -53,9 +53,9 @@ pub const MIN_RTOL: f64 = 10.0 * f64::EPSILON;
 /// The most output samples one run writes: 2^20 = 1 048 576 (100 s at
 /// 1e-4 s, 1 000 001 samples, fits).
 ///
-/// A [`Sample`] is 13 numbers, 104 bytes, so the samples of a run at the
-/// limit take 104 MiB in memory (with 8 MiB of sample times while they are
-/// built), and about 250 MB as CSV (13 numbers of up to ~19 characters a
+/// A [`Sample`] is 18 numbers, 144 bytes, so the samples of a run at the
+/// limit take 144 MiB in memory (with 8 MiB of sample times while they are
+/// built), and about 350 MB as CSV (18 numbers of up to ~19 characters a
 /// row): the same order as the trajectory at [`MAX_STEPS`](crate::integrator::MAX_STEPS).
 pub const MAX_OUTPUT_SAMPLES: usize = 1 << 20;
 
@@ -122,7 +122,7 @@ pub enum SimulationError {
     #[error(
         "run.duration_s = {duration_s:?} s at run.output_interval_s = {output_interval_s:?} s \
          would write {samples:.0} output samples, more than the limit of {limit} \
-         (aerostab::simulation::MAX_OUTPUT_SAMPLES, 104 MiB of samples); raise \
+         (aerostab::simulation::MAX_OUTPUT_SAMPLES, 144 MiB of samples); raise \
          run.output_interval_s or shorten run.duration_s"
     )]
     TooManySamples {
@@ -144,6 +144,13 @@ pub struct Sample {
     pub yaw_rate_deg_s: f64,
     pub roll_rate_deg_s: f64,
     pub moments: MomentBreakdown,
+    /// The wind the aerostat saw: its speed, the heading it came from, and
+    /// the turbulence in it (u_g along, v_g across, the rotary gust r_g).
+    pub wind_speed_m_s: f64,
+    pub wind_heading_deg: f64,
+    pub gust_u_m_s: f64,
+    pub gust_v_m_s: f64,
+    pub gust_r_deg_s: f64,
 }
 
 /// How long and how far one coefficient was used outside its fit range.
@@ -625,7 +632,13 @@ fn sample(
         .map(|t| {
             let y = trajectory.at(t);
             let e = model.evaluate(t, &y, wind);
+            let gusts = wind.gusts(t);
             Sample {
+                wind_speed_m_s: e.wind.speed_m_s,
+                wind_heading_deg: e.wind.heading_rad.to_degrees(),
+                gust_u_m_s: gusts.u_m_s,
+                gust_v_m_s: gusts.v_m_s,
+                gust_r_deg_s: gusts.r_rad_s.to_degrees(),
                 t_s: t,
                 yaw_deg: y[0].to_degrees(),
                 beta_deg: e.beta_rad.to_degrees(),

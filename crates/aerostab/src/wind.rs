@@ -105,6 +105,14 @@ impl Wind {
         }
     }
 
+    /// The turbulence at t: zero but for a composed wind with turbulence.
+    pub fn gusts(&self, t_s: f64) -> composed::Gusts {
+        match self {
+            Self::Composed(wind) => wind.gusts(t_s),
+            Self::Steady { .. } | Self::Series(_) => composed::Gusts::default(),
+        }
+    }
+
     /// The largest time step that does not jump over a sample of the record, if any.
     pub fn sample_spacing_s(&self) -> Option<f64> {
         match self {

@@ -211,10 +211,10 @@ fn the_sample_limit_is_exact() {
 }
 
 #[test]
-fn a_sample_is_104_bytes() {
-    // The memory figure of MAX_OUTPUT_SAMPLES: 2^20 × 104 B = 104 MiB.
-    assert_eq!(std::mem::size_of::<aerostab::simulation::Sample>(), 104);
-    assert_eq!(MAX_OUTPUT_SAMPLES * 104, 104 << 20);
+fn a_sample_is_144_bytes() {
+    // The memory figure of MAX_OUTPUT_SAMPLES: 2^20 × 144 B = 144 MiB.
+    assert_eq!(std::mem::size_of::<aerostab::simulation::Sample>(), 144);
+    assert_eq!(MAX_OUTPUT_SAMPLES * 144, 144 << 20);
 }
 
 #[test]

@@ -49,7 +49,7 @@ pub use metrics::{MetricSeries, metrics_svg};
 pub use objective::objective_svg;
 pub use panel::StageLine;
 pub use png::svg_to_png;
-pub use response::{ResponseFigure, Series, response_svg};
+pub use response::{ResponseFigure, Series, WindInput, response_svg};
 pub use stability::{ModeTrend, locus_svg, mode_trends_svg};
 pub use study::{ResponseCurve, responses_svg};
 

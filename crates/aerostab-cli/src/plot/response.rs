@@ -49,7 +49,19 @@ pub struct ResponseFigure<'a> {
     /// Half-width of the settling band, deg, drawn as thin dashed lines at
     /// ± this value on the yaw-angle panel (5 % of β0).
     pub settling_band_deg: Option<f64>,
+    /// The wind the aerostat saw, drawn above the response when it varies.
+    pub wind: Option<WindInput<'a>>,
 }
+
+/// The wind of a run: speed (m/s) and the heading it came from (deg).
+#[derive(Debug, Clone)]
+pub struct WindInput<'a> {
+    pub speed_m_s: &'a [f64],
+    pub heading_deg: &'a [f64],
+}
+
+/// Height of the wind row above the response, px.
+const WIND_ROW_H: u32 = 260;
 
 /// Figure size in pixels.
 const WIDTH: u32 = 1400;
@@ -72,12 +84,53 @@ const MOMENT_COLORS: [RGBColor; 8] = [
 /// column with their label above the upper one; the moment panels carry a
 /// legend of the series labels.
 pub fn response_svg(fig: &ResponseFigure) -> Result<String, PlotError> {
-    render_svg((WIDTH, HEIGHT), |root| draw_figure(root, fig))
+    let height = HEIGHT + fig.wind.as_ref().map_or(0, |_| WIND_ROW_H);
+    render_svg((WIDTH, height), |root| draw_figure(root, fig, height))
 }
 
-fn draw_figure(root: &Root, fig: &ResponseFigure) -> Result<(), String> {
+fn draw_figure(root: &Root, fig: &ResponseFigure, height: u32) -> Result<(), String> {
     let rest = draw_title(root, WIDTH, fig.title)?;
-    let (body, captions) = rest.split_vertically(HEIGHT - TITLE_H - CAPTION_H);
+    let x_range = time_range(fig.t_s);
+    let rest = match &fig.wind {
+        Some(wind) => {
+            let (top, below) = rest.split_vertically(WIND_ROW_H);
+            let speed = Panel {
+                y_desc: "wind speed (m/s)",
+                curves: vec![Curve {
+                    label: None,
+                    t_s: fig.t_s,
+                    values: wind.speed_m_s,
+                    color: MOMENT_COLORS[0],
+                    width: 2,
+                }],
+                legend: false,
+                stages: &[],
+                stage_labels: false,
+                band: None,
+            };
+            let heading = Panel {
+                y_desc: "wind from (deg)",
+                curves: vec![Curve {
+                    label: None,
+                    t_s: fig.t_s,
+                    values: wind.heading_deg,
+                    color: MOMENT_COLORS[1],
+                    width: 2,
+                }],
+                legend: false,
+                stages: &[],
+                stage_labels: false,
+                band: None,
+            };
+            for (area, panel) in top.split_evenly((1, 2)).iter().zip([&speed, &heading]) {
+                draw_panel(root, area, x_range, panel)?;
+            }
+            below
+        }
+        None => rest,
+    };
+    let rows_h = height - TITLE_H - CAPTION_H - fig.wind.as_ref().map_or(0, |_| WIND_ROW_H);
+    let (body, captions) = rest.split_vertically(rows_h);
 
     let cap_w = captions.dim_in_pixel().0 as i32 / 2;
     for (i, caption) in ["(a) yaw", "(b) roll"].iter().enumerate() {
@@ -94,7 +147,6 @@ fn draw_figure(root: &Root, fig: &ResponseFigure) -> Result<(), String> {
             .map_err(msg)?;
     }
 
-    let x_range = time_range(fig.t_s);
     let panels = body.split_evenly((2, 2));
 
     let yaw_band = fig.settling_band_deg.filter(|b| b.is_finite() && *b > 0.0);
@@ -209,6 +261,7 @@ mod tests {
 
     fn figure(s: &Synthetic) -> ResponseFigure<'_> {
         ResponseFigure {
+            wind: None,
             title: "Step response to a crosswind (synthetic)",
             t_s: &s.t,
             yaw_deg: &s.yaw,
@@ -334,6 +387,7 @@ mod tests {
     #[test]
     fn empty_inputs_render() {
         let fig = ResponseFigure {
+            wind: None,
             title: "empty",
             t_s: &[],
             yaw_deg: &[],
