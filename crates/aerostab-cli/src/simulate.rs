@@ -256,7 +256,11 @@ pub fn response_figure(
         speed_m_s: &wind_speed,
         heading_deg: &wind_heading,
     });
-    let title = format!("Step response, {name}: β0 = {beta0_deg}°");
+    let title = if wind.is_some() {
+        format!("Response to the wind, {name}: β0 = {beta0_deg}°")
+    } else {
+        format!("Step response, {name}: β0 = {beta0_deg}°")
+    };
     let figure = ResponseFigure {
         wind,
         title: &title,
