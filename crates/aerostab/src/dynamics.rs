@@ -368,7 +368,7 @@ impl Model {
             self.air_density_kg_m3,
             wind.speed_m_s,
             y[0] - wind.heading_rad,
-            y[1],
+            y[1] - wind.yaw_gust_rad_s,
             self.damped_roll_rate(y),
         )
     }
@@ -379,7 +379,7 @@ impl Model {
         self.aero.arguments(
             wind.speed_m_s,
             y[0] - wind.heading_rad,
-            y[1],
+            y[1] - wind.yaw_gust_rad_s,
             self.damped_roll_rate(y),
         )
     }

@@ -34,6 +34,10 @@ pub struct WindState {
     pub speed_m_s: f64,
     pub heading_rad: f64,
     pub heading_rate_rad_s: f64,
+    /// The rotary yaw gust r_g: the rate at which the lateral gust's
+    /// gradient along the hull turns the local flow, rad/s (0 but in
+    /// turbulence). The yaw damping acts on ψ̇ − r_g (docs/model.md §17).
+    pub yaw_gust_rad_s: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -99,6 +103,7 @@ impl Wind {
                 speed_m_s: *speed_m_s,
                 heading_rad: *heading_rad,
                 heading_rate_rad_s: 0.0,
+                yaw_gust_rad_s: 0.0,
             },
             Self::Series(series) => series.at(t_s),
             Self::Composed(wind) => wind.at(t_s),
@@ -147,7 +152,8 @@ mod tests {
             WindState {
                 speed_m_s: 5.0,
                 heading_rad: 0.5,
-                heading_rate_rad_s: 0.0
+                heading_rate_rad_s: 0.0,
+                yaw_gust_rad_s: 0.0,
             }
         );
         assert_eq!(w.sample_spacing_s(), None);

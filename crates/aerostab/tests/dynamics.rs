@@ -473,3 +473,26 @@ fn a_turning_wind_is_followed_with_the_damping_lag() {
         beta(160.0)
     );
 }
+
+#[test]
+fn the_yaw_damping_acts_on_the_rate_relative_to_the_rotary_gust() {
+    // A rotary gust r_g turns the local flow along the hull like a yaw of
+    // the air: an aerostat yawing with it feels no yaw damping, and one at
+    // rest feels the damping of the rate −r_g.
+    use aerostab::wind::WindState;
+    let (aerostat, _) = yaw_model(1.0, 0.5);
+    let model = Model::new(&aerostat, 5f64.to_radians()).unwrap();
+    let gust = 0.02;
+    let wind = |r: f64| WindState {
+        speed_m_s: 10.0,
+        heading_rad: 0.0,
+        heading_rate_rad_s: 0.0,
+        yaw_gust_rad_s: r,
+    };
+    let with = model.aero_moments(&wind(gust), &[0.0, gust, 0.0, 0.0]);
+    assert_eq!(with.yaw_damping_n_m, 0.0);
+    let at_rest = model.aero_moments(&wind(gust), &[0.0, 0.0, 0.0, 0.0]);
+    let turning = model.aero_moments(&wind(0.0), &[0.0, -gust, 0.0, 0.0]);
+    assert_eq!(at_rest.yaw_damping_n_m, turning.yaw_damping_n_m);
+    assert!(at_rest.yaw_damping_n_m > 0.0);
+}

@@ -32,6 +32,7 @@ pub fn steady(wind: &Wind) -> Result<WindState, StabilityError> {
             speed_m_s: *speed_m_s,
             heading_rad: *heading_rad,
             heading_rate_rad_s: 0.0,
+            yaw_gust_rad_s: 0.0,
         }),
         Wind::Series(_) | Wind::Composed(_) => Err(StabilityError::NotSteady),
     }

@@ -119,23 +119,22 @@ impl TurbulenceRecord {
         seed: u64,
     ) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let u = Filter::longitudinal(intensity.sigma_u_m_s, intensity.scale_u_m, speed_m_s);
-        let lateral = Filter::lateral(
-            intensity.sigma_v_m_s,
-            intensity.scale_v_m,
-            speed_m_s,
-            body_length_m,
-        );
+        // Each filter is linear in its σ (it scales the output map, and the
+        // rotary gust's state is driven by v_g): sample the unit-σ filters
+        // and scale, so σ = 0 gives exactly no turbulence.
+        let u = Filter::longitudinal(1.0, intensity.scale_u_m, speed_m_s);
+        let lateral = Filter::lateral(1.0, intensity.scale_v_m, speed_m_s, body_length_m);
+        let (su, sv) = (intensity.sigma_u_m_s, intensity.sigma_v_m_s);
         let u_m_s = sample(&u, step_s, samples, &mut rng)
             .iter()
-            .map(|x| x[0])
+            .map(|x| su * x[0])
             .collect();
         let across = sample(&lateral, step_s, samples, &mut rng);
         Self {
             step_s,
             u_m_s,
-            v_m_s: across.iter().map(|x| x[0]).collect(),
-            r_rad_s: across.iter().map(|x| x[1]).collect(),
+            v_m_s: across.iter().map(|x| sv * x[0]).collect(),
+            r_rad_s: across.iter().map(|x| sv * x[1]).collect(),
         }
     }
 
@@ -220,6 +219,7 @@ impl ComposedWind {
             speed_m_s: speed,
             heading_rad: psi + g.v_m_s.atan2(along),
             heading_rate_rad_s: psi_rate + turn_rate,
+            yaw_gust_rad_s: g.r_rad_s,
         }
     }
 

@@ -84,6 +84,7 @@ impl WindSeries {
                 speed_m_s: self.speeds_m_s[k],
                 heading_rad: self.headings_rad[k],
                 heading_rate_rad_s: 0.0,
+                yaw_gust_rad_s: 0.0,
             };
         }
         let (t0, t1) = (self.times_s[i - 1], self.times_s[i]);
@@ -93,6 +94,7 @@ impl WindSeries {
             speed_m_s: lerp(&self.speeds_m_s),
             heading_rad: lerp(&self.headings_rad),
             heading_rate_rad_s: (self.headings_rad[i] - self.headings_rad[i - 1]) / (t1 - t0),
+            yaw_gust_rad_s: 0.0,
         }
     }
 }
