@@ -411,75 +411,66 @@ impl Settable for Vec<f64> {
     }
 }
 
-impl Settable for Vec<WindChangeConfig> {
-    fn set_at(&mut self, path: &Walk, value: &Value) -> Result<(), KeyPathError> {
-        match path.next() {
-            Some(Segment::Index(i)) => {
-                let len = self.len();
-                self.get_mut(*i)
-                    .ok_or_else(|| KeyPathError::OutOfRange {
-                        at: path.at(),
-                        len,
-                        index: *i,
-                    })?
-                    .set_at(&path.deeper(), value)
-            }
-            _ => Err(KeyPathError::WrongType {
-                expected: "an index: changes[N].speed_m_s",
-                given: format!("{value}"),
-            }),
-        }
-    }
-
-    fn number_at(&self, path: &Walk) -> Result<Option<f64>, KeyPathError> {
-        match path.next() {
-            Some(Segment::Index(i)) => self
-                .get(*i)
+/// Sets a key of entry `N` of an array of tables (`point_masses[N].mass_kg`).
+fn set_in_entry<T: Settable>(
+    entries: &mut [T],
+    path: &Walk,
+    value: &Value,
+    expected: &'static str,
+) -> Result<(), KeyPathError> {
+    match path.next() {
+        Some(Segment::Index(i)) => {
+            let len = entries.len();
+            entries
+                .get_mut(*i)
                 .ok_or_else(|| KeyPathError::OutOfRange {
                     at: path.at(),
-                    len: self.len(),
+                    len,
                     index: *i,
                 })?
-                .number_at(&path.deeper()),
-            _ => Ok(None),
+                .set_at(&path.deeper(), value)
         }
+        _ => Err(KeyPathError::WrongType {
+            expected,
+            given: format!("{value}"),
+        }),
     }
 }
 
-impl Settable for Vec<PointMassConfig> {
-    fn set_at(&mut self, path: &Walk, value: &Value) -> Result<(), KeyPathError> {
-        match path.next() {
-            Some(Segment::Index(i)) => {
-                let len = self.len();
-                self.get_mut(*i)
-                    .ok_or_else(|| KeyPathError::OutOfRange {
-                        at: path.at(),
-                        len,
-                        index: *i,
-                    })?
-                    .set_at(&path.deeper(), value)
-            }
-            _ => Err(KeyPathError::WrongType {
-                expected: "an index: point_masses[N].mass_kg",
-                given: format!("{value}"),
-            }),
-        }
-    }
-
-    fn number_at(&self, path: &Walk) -> Result<Option<f64>, KeyPathError> {
-        match path.next() {
-            Some(Segment::Index(i)) => self
-                .get(*i)
-                .ok_or_else(|| KeyPathError::OutOfRange {
-                    at: path.at(),
-                    len: self.len(),
-                    index: *i,
-                })?
-                .number_at(&path.deeper()),
-            _ => Ok(None),
-        }
+/// The number at a key of entry `N` of an array of tables.
+fn number_in_entry<T: Settable>(entries: &[T], path: &Walk) -> Result<Option<f64>, KeyPathError> {
+    match path.next() {
+        Some(Segment::Index(i)) => entries
+            .get(*i)
+            .ok_or_else(|| KeyPathError::OutOfRange {
+                at: path.at(),
+                len: entries.len(),
+                index: *i,
+            })?
+            .number_at(&path.deeper()),
+        _ => Ok(None),
     }
 }
+
+/// Arrays of tables: each entry by its index.
+macro_rules! entries {
+    ($($t:ty => $expected:literal),* $(,)?) => {$(
+        impl Settable for Vec<$t> {
+            fn set_at(&mut self, path: &Walk, value: &Value) -> Result<(), KeyPathError> {
+                set_in_entry(self, path, value, $expected)
+            }
+
+            fn number_at(&self, path: &Walk) -> Result<Option<f64>, KeyPathError> {
+                number_in_entry(self, path)
+            }
+        }
+    )*};
+}
+
+entries!(
+    PointMassConfig => "an index: point_masses[N].mass_kg",
+    WindChangeConfig => "an index: changes[N].speed_m_s",
+);
 
 impl Settable for Option<f64> {
     fn set_at(&mut self, path: &Walk, value: &Value) -> Result<(), KeyPathError> {

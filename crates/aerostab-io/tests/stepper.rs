@@ -5,24 +5,11 @@
 //! evaluates the start twice there).
 
 use aerostab::Model;
-use aerostab::dynamics::State;
-use aerostab::integrator::{Integration, Method, Stepper, System, integrate_with};
+use aerostab::integrator::{Integration, Method, Stepper, integrate_with};
 use aerostab::metrics::measure;
-use aerostab::simulation::{RunSpec, SimulatedResponse};
+use aerostab::simulation::{Rhs, RunSpec, SimulatedResponse};
 use aerostab::test_models::{linear_yaw, run, with_fins};
-use aerostab::wind::Wind;
 use aerostab_io::{load, preset};
-
-struct Rhs<'a> {
-    model: &'a Model,
-    wind: &'a Wind,
-}
-
-impl System for Rhs<'_> {
-    fn rhs(&self, t_s: f64, y: &State) -> State {
-        self.model.evaluate(t_s, y, self.wind).derivative
-    }
-}
 
 fn integrate(stepper: Stepper, model: &Model, run: &RunSpec) -> Integration {
     let y0 = [

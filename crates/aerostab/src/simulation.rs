@@ -180,9 +180,10 @@ pub struct Simulation {
     pub trajectory: DenseTrajectory,
 }
 
-struct Rhs<'a> {
-    model: &'a Model,
-    wind: &'a Wind,
+/// A model under a wind as the integrator's [`System`]: Eq. 19's derivative.
+pub struct Rhs<'a> {
+    pub model: &'a Model,
+    pub wind: &'a Wind,
 }
 
 impl System for Rhs<'_> {

@@ -58,16 +58,16 @@ const A: [[f64; 6]; 7] = [
         11.0 / 84.0,
     ],
 ];
-/// The weights of the fifth-order solution (the seventh row of A, b₇ = 0).
-const B: [f64; 7] = [
-    35.0 / 384.0,
-    0.0,
-    500.0 / 1113.0,
-    125.0 / 192.0,
-    -2187.0 / 6784.0,
-    11.0 / 84.0,
-    0.0,
-];
+/// The weights of the fifth-order solution: the seventh row of A, and b₇ = 0.
+const B: [f64; 7] = {
+    let mut b = [0.0; 7];
+    let mut j = 0;
+    while j < 6 {
+        b[j] = A[6][j];
+        j += 1;
+    }
+    b
+};
 /// The embedded error weights b − b̂.
 const E: [f64; 7] = [
     71.0 / 57600.0,
