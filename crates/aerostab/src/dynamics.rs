@@ -386,7 +386,11 @@ impl Model {
 
     /// Eq. 19 at time t and state y.
     pub fn evaluate(&self, t_s: f64, y: &State, wind: &Wind) -> Evaluation {
-        let wind = wind.at(t_s);
+        self.evaluate_in(wind.at(t_s), y)
+    }
+
+    /// Eq. 19 at state y in the wind `wind`, whatever history it came from.
+    pub fn evaluate_in(&self, wind: WindState, y: &State) -> Evaluation {
         let aero = self.aero_moments(&wind, y);
         let restoring = self
             .forces

@@ -15,13 +15,16 @@
 //! differences), its eigenmodes, the verdict ([`analyse`]) and the boundary
 //! where a measure of the modes crosses a value ([`find_crossing`]);
 //! `nonlinear.rs`, the modes checked against the nonlinear model
-//! ([`nonlinear_check`], [`step_check`], [`measure_oscillation`]).
+//! ([`nonlinear_check`], [`step_check`], [`measure_oscillation`]);
+//! [`turbulence`], the stationary RMS response to Dryden turbulence from
+//! the Lyapunov equation.
 
 use thiserror::Error;
 
 mod equilibrium;
 mod linear;
 mod nonlinear;
+pub mod turbulence;
 
 #[cfg(test)]
 mod fixtures;

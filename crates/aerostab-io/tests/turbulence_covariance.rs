@@ -1,0 +1,89 @@
+//! The covariance analysis against Monte Carlo: in small turbulence the
+//! nonlinear model's RMS β and φ, over independent realisations, agree with
+//! the linearised model's stationary covariance within the realisations'
+//! confidence interval.
+
+use aerostab::Model;
+use aerostab::simulation::simulate_model;
+use aerostab::stability::turbulence::stationary_response;
+use aerostab::stability::{equilibrium, steady};
+use aerostab::wind::Wind;
+use aerostab::wind::dryden::Intensity;
+use aerostab_io::{load, preset};
+
+#[test]
+fn monte_carlo_rms_agrees_with_the_covariance_analysis() {
+    // σ = 0.05 m/s (0.5 % of the 10 m/s wind: the linear regime), scale
+    // 50 m, 1,600 s per realisation of which the first 200 s are dropped,
+    // 8 seeds.
+    let (sigma, scale, duration, skip) = (0.05, 50.0, 1600.0, 200.0);
+    let base = format!(
+        "{}\n[wind.turbulence]\nsigma_m_s = {sigma}\nscale_m = {scale}\nstep_s = 0.1\nseed = SEED\n",
+        preset::PAPER
+    );
+    let sets = [
+        "run.beta0_deg=0".to_owned(),
+        format!("run.duration_s={duration}"),
+        "run.output_interval_s=0.5".to_owned(),
+        "run.rtol=1e-7".to_owned(),
+        "run.atol=1e-10".to_owned(),
+    ];
+    let (aerostat, steady_run) = load("preset paper", preset::PAPER, &sets)
+        .unwrap()
+        .inputs()
+        .unwrap();
+    let model = Model::new(&aerostat, steady_run.pitch_rad).unwrap();
+    let eq = equilibrium(&model, &steady_run.wind).unwrap();
+    let mean = steady(&steady_run.wind).unwrap();
+    let intensity = Intensity {
+        sigma_u_m_s: sigma,
+        sigma_v_m_s: sigma,
+        scale_u_m: scale,
+        scale_v_m: scale,
+    };
+    let predicted = stationary_response(
+        &model,
+        mean,
+        &eq.state,
+        &intensity,
+        aerostat.envelope.length_m,
+    )
+    .expect("the preset is stable");
+
+    let rms = |xs: &[f64]| (xs.iter().map(|x| x * x).sum::<f64>() / xs.len() as f64).sqrt();
+    let mut beta_rms = Vec::new();
+    let mut roll_rms = Vec::new();
+    for seed in 1..=8 {
+        let text = base.replace("SEED", &seed.to_string());
+        let (_, run) = load("t.toml", &text, &sets).unwrap().inputs().unwrap();
+        assert!(matches!(run.wind, Wind::Composed(_)));
+        let sim = simulate_model(&model, &run).unwrap();
+        let kept: Vec<_> = sim.samples.iter().filter(|s| s.t_s >= skip).collect();
+        let beta: Vec<f64> = kept.iter().map(|s| s.beta_deg.to_radians()).collect();
+        let roll: Vec<f64> = kept
+            .iter()
+            .map(|s| s.roll_deg.to_radians() - eq.state[2])
+            .collect();
+        beta_rms.push(rms(&beta));
+        roll_rms.push(rms(&roll));
+    }
+    for (name, runs, expected) in [
+        ("β", &beta_rms, predicted.beta_rms_rad),
+        ("φ", &roll_rms, predicted.roll_rms_rad),
+    ] {
+        let n = runs.len() as f64;
+        let m = runs.iter().sum::<f64>() / n;
+        let sd = (runs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+        // The mean of 8 realisations, within 3 standard errors of it.
+        let half_width = 3.0 * sd / n.sqrt();
+        assert!(
+            (m - expected).abs() <= half_width,
+            "RMS {name}: Monte Carlo {m:.4e} ± {half_width:.2e}, covariance {expected:.4e}"
+        );
+        // And the interval is informative: narrower than 15 % of the value.
+        assert!(
+            half_width < 0.15 * expected,
+            "{name}: {half_width:.2e} of {expected:.4e}"
+        );
+    }
+}

@@ -1,0 +1,127 @@
+//! The stationary response to Dryden turbulence, without simulation: the
+//! linearised model driven by the gusts, augmented with the gust filters'
+//! states, and its state covariance from the continuous Lyapunov equation
+//! (docs/model.md §16–§17).
+//!
+//! About the equilibrium y_eq in the mean wind, δẏ = A δy + G g with the
+//! gusts g = (u_g, v_g, r_g). The columns of G are central differences of
+//! the right-hand side in each gust: u_g and v_g change the wind the
+//! aerostat sees (speed √((V + u_g)² + v_g²), heading ψ_w + atan2(v_g,
+//! V + u_g)) and r_g the rate the yaw damping reads. The gusts are the
+//! outputs of the filters ẋ_f = A_f x_f + B_f w, g = C_f x_f, so the joint
+//! state z = (δy, x_f) obeys ż = [[A, G C_f], [0, A_f]] z + [0; B_f] w, and
+//! its stationary covariance solves Â P + P Âᵀ + π B̂ B̂ᵀ = 0. The relative
+//! yaw is β = ψ − ψ_w − atan2(v_g, V) ≈ δψ − v_g / V.
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::dynamics::{Model, State};
+use crate::wind::WindState;
+use crate::wind::dryden::{Filter, Intensity};
+
+/// RMS values of the stationary lateral response.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TurbulenceResponse {
+    /// RMS of the relative yaw β, rad.
+    pub beta_rms_rad: f64,
+    /// RMS of the roll φ, rad.
+    pub roll_rms_rad: f64,
+    /// RMS of the yaw rate ψ̇ and the roll rate φ̇, rad/s.
+    pub yaw_rate_rms_rad_s: f64,
+    pub roll_rate_rms_rad_s: f64,
+}
+
+/// The stationary RMS response of `model` at the state `y_eq` (an
+/// equilibrium in the steady wind `mean`) to Dryden turbulence of
+/// `intensity` carried at the mean speed, with the rotary gust averaged over
+/// `body_length_m`. None when the linearised system has no stationary
+/// covariance (an unstable mode).
+pub fn stationary_response(
+    model: &Model,
+    mean: WindState,
+    y_eq: &State,
+    intensity: &Intensity,
+    body_length_m: f64,
+) -> Option<TurbulenceResponse> {
+    let v = mean.speed_m_s;
+    let a = model.state_matrix(&mean, y_eq);
+    // The wind seen with gusts (u, v, r).
+    let seen = |g: [f64; 3]| {
+        let along = v + g[0];
+        WindState {
+            speed_m_s: along.hypot(g[1]),
+            heading_rad: mean.heading_rad + g[1].atan2(along),
+            heading_rate_rad_s: 0.0,
+            yaw_gust_rad_s: g[2],
+        }
+    };
+    // G: ∂ẏ/∂g by central differences, a step of 1e-6 of each gust's scale.
+    let scales = [v, v, v / body_length_m];
+    let mut g_cols = [[0.0; 4]; 3];
+    for (k, col) in g_cols.iter_mut().enumerate() {
+        let h = 1e-6 * scales[k];
+        let mut plus = [0.0; 3];
+        let mut minus = [0.0; 3];
+        plus[k] = h;
+        minus[k] = -h;
+        let (fp, fm) = (
+            model.evaluate_in(seen(plus), y_eq).derivative,
+            model.evaluate_in(seen(minus), y_eq).derivative,
+        );
+        *col = std::array::from_fn(|i| (fp[i] - fm[i]) / (2.0 * h));
+    }
+    let u = Filter::longitudinal(intensity.sigma_u_m_s, intensity.scale_u_m, v);
+    let lat = Filter::lateral(intensity.sigma_v_m_s, intensity.scale_v_m, v, body_length_m);
+    // Joint state: δy (4), the u filter (1), the lateral filter (3).
+    let n = 8;
+    let mut big = DMatrix::<f64>::zeros(n, n);
+    for i in 0..4 {
+        for j in 0..4 {
+            big[(i, j)] = a[i][j];
+        }
+    }
+    big[(4, 4)] = u.a[(0, 0)];
+    big.view_mut((5, 5), (3, 3)).copy_from(&lat.a);
+    // δẏ gets G_u u_g + G_v v_g + G_r r_g, each gust a row of C times its filter's state.
+    for i in 0..4 {
+        big[(i, 4)] = g_cols[0][i] * u.c[(0, 0)];
+        for j in 0..3 {
+            big[(i, 5 + j)] = g_cols[1][i] * lat.c[(0, j)] + g_cols[2][i] * lat.c[(1, j)];
+        }
+    }
+    if big
+        .clone()
+        .complex_eigenvalues()
+        .iter()
+        .any(|l| l.re >= 0.0)
+    {
+        return None;
+    }
+    // Two independent white noises, into the u filter and the lateral one.
+    let mut noise = DMatrix::<f64>::zeros(n, 2);
+    noise[(4, 0)] = u.b[0];
+    for j in 0..3 {
+        noise[(5 + j, 1)] = lat.b[j];
+    }
+    let q = &noise * noise.transpose() * std::f64::consts::PI;
+    let eye = DMatrix::<f64>::identity(n, n);
+    let kron = eye.kronecker(&big) + big.kronecker(&eye);
+    let vec_p = kron
+        .lu()
+        .solve(&-DVector::from_column_slice(q.as_slice()))?;
+    let p = DMatrix::from_column_slice(n, n, vec_p.as_slice());
+    // β = δψ − v_g / V, with v_g = C_v x_lat.
+    let mut beta = DVector::<f64>::zeros(n);
+    beta[0] = 1.0;
+    for j in 0..3 {
+        beta[5 + j] = -lat.c[(0, j)] / v;
+    }
+    let var = |c: &DVector<f64>| (c.transpose() * &p * c)[(0, 0)];
+    let unit = |i: usize| DVector::from_fn(n, |k, _| if k == i { 1.0 } else { 0.0 });
+    Some(TurbulenceResponse {
+        beta_rms_rad: var(&beta).sqrt(),
+        roll_rms_rad: var(&unit(2)).sqrt(),
+        yaw_rate_rms_rad_s: var(&unit(1)).sqrt(),
+        roll_rate_rms_rad_s: var(&unit(3)).sqrt(),
+    })
+}
