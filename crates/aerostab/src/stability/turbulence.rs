@@ -17,7 +17,7 @@ use nalgebra::{DMatrix, DVector};
 
 use crate::dynamics::{Model, State};
 use crate::wind::WindState;
-use crate::wind::dryden::{Filter, Intensity};
+use crate::wind::dryden::{Filter, INTENSITY, Intensity, lyapunov};
 
 /// RMS values of the stationary lateral response.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -103,13 +103,7 @@ pub fn stationary_response(
     for j in 0..3 {
         noise[(5 + j, 1)] = lat.b[j];
     }
-    let q = &noise * noise.transpose() * std::f64::consts::PI;
-    let eye = DMatrix::<f64>::identity(n, n);
-    let kron = eye.kronecker(&big) + big.kronecker(&eye);
-    let vec_p = kron
-        .lu()
-        .solve(&-DVector::from_column_slice(q.as_slice()))?;
-    let p = DMatrix::from_column_slice(n, n, vec_p.as_slice());
+    let p = lyapunov(&big, &(&noise * noise.transpose() * INTENSITY))?;
     // β = δψ − v_g / V, with v_g = C_v x_lat.
     let mut beta = DVector::<f64>::zeros(n);
     beta[0] = 1.0;

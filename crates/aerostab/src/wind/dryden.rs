@@ -217,7 +217,22 @@ pub struct Filter {
 }
 
 /// The white-noise intensity that makes |H(iω)|² the one-sided spectrum.
-const INTENSITY: f64 = PI;
+pub const INTENSITY: f64 = PI;
+
+/// The solution P of the continuous Lyapunov equation A P + P Aᵀ + Q = 0,
+/// as the linear system (I ⊗ A + A ⊗ I) vec P = −vec Q (fine for the few
+/// states of a gust filter and the lateral model), symmetrised; None when
+/// that system is singular.
+pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let n = a.nrows();
+    let eye = DMatrix::<f64>::identity(n, n);
+    let kron = eye.kronecker(a) + a.kronecker(&eye);
+    let vec_p = kron
+        .lu()
+        .solve(&-DVector::from_column_slice(q.as_slice()))?;
+    let p = DMatrix::from_column_slice(n, n, vec_p.as_slice());
+    Some((&p + p.transpose()) * 0.5)
+}
 
 impl Filter {
     /// H_u: one state.
@@ -266,20 +281,12 @@ impl Filter {
         }
     }
 
-    /// The stationary state covariance P: A P + P Aᵀ + π B Bᵀ = 0, solved as
-    /// the linear system (I ⊗ A + A ⊗ I) vec P = −π vec(B Bᵀ).
+    /// The stationary state covariance P: A P + P Aᵀ + π B Bᵀ = 0
+    /// ([`lyapunov`]); zero should A have no stationary state.
     pub fn stationary_covariance(&self) -> DMatrix<f64> {
         let n = self.a.nrows();
-        let eye = DMatrix::<f64>::identity(n, n);
-        let kron = eye.kronecker(&self.a) + self.a.kronecker(&eye);
-        let q = &self.b * self.b.transpose() * INTENSITY;
-        let rhs = -DVector::from_column_slice(q.as_slice());
-        let vec_p = kron
-            .lu()
-            .solve(&rhs)
-            .unwrap_or_else(|| DVector::zeros(n * n));
-        let p = DMatrix::from_column_slice(n, n, vec_p.as_slice());
-        (&p + p.transpose()) * 0.5
+        lyapunov(&self.a, &(&self.b * self.b.transpose() * INTENSITY))
+            .unwrap_or_else(|| DMatrix::zeros(n, n))
     }
 
     /// The stationary covariance of the outputs, C P Cᵀ (the variances on the
@@ -369,29 +376,6 @@ pub fn sample<R: Rng + ?Sized>(
         std::mem::swap(&mut x, &mut next);
     }
     out
-}
-
-/// Checks a speed, σ or a length for the filters.
-///
-/// # Errors
-/// A speed or length that is not finite and > 0.
-pub fn check_flow(speed_m_s: f64, scale_m: f64, body_length_m: f64) -> Result<(), DrydenError> {
-    if !(speed_m_s.is_finite() && speed_m_s > 0.0) {
-        return Err(DrydenError::BadSpeed { speed_m_s });
-    }
-    for (what, value) in [
-        ("the scale length", scale_m),
-        ("the body length", body_length_m),
-    ] {
-        if !(value.is_finite() && value > 0.0) {
-            return Err(DrydenError::BadValue {
-                what,
-                value,
-                allowed: "> 0 m",
-            });
-        }
-    }
-    Ok(())
 }
 
 #[cfg(test)]
