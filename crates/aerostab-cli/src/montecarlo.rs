@@ -3,62 +3,48 @@
 
 use std::path::{Path, PathBuf};
 
-use aerostab::excursions::{Excursions, Limits};
-use aerostab::statistics::{Bootstrap, Design, Distribution, Estimate};
+use aerostab::excursions::Excursions;
+use aerostab::statistics::{Bootstrap, Estimate};
 use aerostab_io::case::{CaseSetup, fingerprint_of, key_paths};
-use aerostab_io::distribution::parse_distribution;
 use aerostab_io::montecarlo::{
-    McReport, McRunner, MonteCarlo, RunStatistics, Sensitivity, Uncertain, parse_sampling,
-    sampling_name, summarise, write_report,
+    McReport, McRunner, RunStatistics, Sensitivity, sampling_name, write_report,
 };
 use aerostab_io::output::write_atomic;
+use aerostab_io::study::{McOptions, StudyError, StudySpec};
 use aerostab_io::sweep::{
-    Axis, CaseStatus, Combine, CsvTable, Plan, Progress, SweepOptions, SweepSummary, read_study,
-    run_sweep,
+    CaseStatus, CsvTable, Plan, Progress, SweepOptions, SweepSummary, read_study, run_sweep,
 };
 use serde_json::json;
 
 use crate::plot::{IndexBar, Sample, exceedance_svg, histogram_svg, indices_svg, write_figure};
 use crate::sweep::{progress_bar, setup};
-use crate::{Failure, MonteCarloArgs, SensitivityArgs, StudyArgs};
+use crate::{Failure, MonteCarloArgs, SensitivityArgs, StudyArgs, read_source};
 
 /// The most design points drawn in one figure.
 const FIGURE_POINTS: usize = 8;
 
-/// `KEY=SPEC` of a `--dist`: the key and its distribution.
-pub fn uncertain(arg: &str) -> Result<Uncertain, Failure> {
-    let (key, spec) = arg.split_once('=').ok_or_else(|| {
-        Failure::input(format!(
-            "--dist `{arg}`: expected KEY=SPEC, e.g. payload.mass_kg=normal(528,20)"
-        ))
-    })?;
-    let distribution: Distribution = parse_distribution(spec.trim())
-        .map_err(|e| Failure::input(format!("--dist {}: {e}", key.trim())))?;
-    Ok(Uncertain {
-        key: key.trim().to_owned(),
-        distribution,
-        spec: spec.trim().to_owned(),
-    })
-}
-
-/// The design points of `--vary` (None without any).
-pub fn design(vary: &[String], zip: bool) -> Result<Option<Plan>, Failure> {
-    if vary.is_empty() {
-        return Ok(None);
+impl From<StudyError> for Failure {
+    fn from(e: StudyError) -> Self {
+        match e {
+            StudyError::Input(m) => Failure::input(m),
+            StudyError::Run(m) => Failure::run(m),
+        }
     }
-    let axes: Vec<Axis> = vary
-        .iter()
-        .map(|v| Axis::parse(v).map_err(|e| Failure::input(e.to_string())))
-        .collect::<Result<_, _>>()?;
-    let combine = if zip { Combine::Zip } else { Combine::Grid };
-    Plan::new(axes, combine)
-        .map(Some)
-        .map_err(|e| Failure::input(e.to_string()))
 }
 
-/// Whether the configuration's wind carries turbulence.
-pub fn has_turbulence(setup: &CaseSetup) -> Result<bool, Failure> {
-    Ok(setup.loaded().turbulence_spec()?.is_some())
+/// The Monte Carlo options of the shared study flags, `runs` per point.
+fn mc_options(g: &StudyArgs, runs: usize, dists: &[String]) -> McOptions {
+    McOptions {
+        runs,
+        dists: dists.to_vec(),
+        seed: g.seed,
+        sampling: g.sampling.clone(),
+        after_s: g.after,
+        beta_limit_deg: g.beta_limit,
+        roll_limit_deg: g.roll_limit,
+        bootstrap: g.bootstrap,
+        level: g.level,
+    }
 }
 
 /// A run's values of output `name`, by design point.
@@ -193,71 +179,6 @@ fn print_report(report: &McReport) {
     }
 }
 
-/// The options `montecarlo` and `sensitivity` share, checked.
-struct Checked {
-    sampling: Design,
-    uncertain: Vec<Uncertain>,
-    turbulence: bool,
-    /// (output column, limit in degrees) for each limit given.
-    limits: Vec<(String, f64)>,
-    statistics: RunStatistics,
-}
-
-fn check(setup: &CaseSetup, g: &StudyArgs, dists: &[String]) -> Result<Checked, Failure> {
-    if !(g.level > 0.0 && g.level < 1.0) {
-        return Err(Failure::input(format!(
-            "--level {}: a confidence level lies strictly between 0 and 1 (0.95 for 95 %)",
-            g.level
-        )));
-    }
-    if g.bootstrap == 0 {
-        return Err(Failure::input(
-            "--bootstrap 0: the intervals need at least 1 resample (1000 is usual)",
-        ));
-    }
-    let sampling =
-        parse_sampling(&g.sampling).map_err(|e| Failure::input(format!("--sampling: {e}")))?;
-    let uncertain: Vec<Uncertain> = dists
-        .iter()
-        .map(|d| uncertain(d))
-        .collect::<Result<_, _>>()?;
-    let run = setup.loaded().run()?;
-    if !(g.after.is_finite() && g.after >= 0.0 && g.after < run.duration_s) {
-        return Err(Failure::input(format!(
-            "--after {}: the statistics window must start at a time in [0, {}) s, \
-             before the run ends (run.duration_s)",
-            g.after, run.duration_s
-        )));
-    }
-    let mut limits: Vec<(String, f64)> = Vec::new();
-    for (flag, value, column) in [
-        ("--roll-limit", g.roll_limit, "max_abs_roll_deg"),
-        ("--beta-limit", g.beta_limit, "max_abs_beta_deg"),
-    ] {
-        if let Some(v) = value {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(Failure::input(format!(
-                    "{flag} {v}: a limit is an angle > 0 degrees"
-                )));
-            }
-            limits.push((column.to_owned(), v));
-        }
-    }
-    Ok(Checked {
-        sampling,
-        uncertain,
-        turbulence: has_turbulence(setup)?,
-        limits,
-        statistics: RunStatistics {
-            after_s: g.after,
-            limits: Limits {
-                beta_rad: g.beta_limit.map(f64::to_radians),
-                roll_rad: g.roll_limit.map(f64::to_radians),
-            },
-        },
-    })
-}
-
 /// Where a study runs and how.
 struct Place<'a> {
     out: &'a Path,
@@ -303,53 +224,35 @@ fn run_study(
 }
 
 pub fn montecarlo(args: &MonteCarloArgs) -> Result<(), Failure> {
-    let setup = setup(&args.config)?;
-    let c = check(&setup, &args.study, &args.dists)?;
-    let study = MonteCarlo {
-        design: design(&args.vary, args.zip)?,
-        runs: args.runs,
-        seed: args.study.seed,
-        uncertain: c.uncertain,
-        sampling: c.sampling,
-        turbulence: c.turbulence,
+    let (name, text) = read_source(&args.config)?;
+    let spec = StudySpec {
+        name,
+        text,
+        sets: args.config.sets.clone(),
+        vary: args.vary.clone(),
+        zip: args.zip,
+        montecarlo: Some(mc_options(&args.study, args.runs, &args.dists)),
     };
-    let plan = study.plan().map_err(|e| Failure::input(e.to_string()))?;
+    let study = spec.prepare()?;
     let out = args
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out/montecarlo"));
-    let place = Place {
-        out: &out,
-        threads: args.study.threads,
-        resume: args.study.resume,
-        options: format!(
-            "montecarlo runs={} seed={} sampling={} after={} beta_limit={:?} roll_limit={:?} \
-             dists={:?}",
-            args.runs,
-            args.study.seed,
-            sampling_name(c.sampling),
-            args.study.after,
-            args.study.beta_limit,
-            args.study.roll_limit,
-            args.dists
-        ),
+    let bar = progress_bar(study.plan.len() as u64);
+    let summary = study.run(
+        &out,
+        args.study.threads,
+        args.study.resume,
+        None,
+        &|p: Progress| bar.set_position(p.done as u64),
+    )?;
+    bar.finish_and_clear();
+    let table = read_study(&out).map_err(|e| Failure::run(e.to_string()))?;
+    let (Some(report), Some(mc)) = (study.summarise(&table)?, &study.montecarlo) else {
+        return Err(Failure::run("a Monte Carlo study without its plan"));
     };
-    let (summary, table) = run_study(&setup, &plan, args.runs, c.statistics, &place)?;
-    let bootstrap = Bootstrap {
-        resamples: args.study.bootstrap,
-        level: args.study.level,
-        seed: args.study.seed,
-    };
-    let report = summarise(
-        &table,
-        args.runs,
-        &study.design_keys(),
-        &c.limits,
-        &bootstrap,
-    )
-    .map_err(|e| Failure::run(e.to_string()))?;
     write_report(&report, &out).map_err(|e| Failure::run(e.to_string()))?;
-    figures(&out, &table, &report, &c.limits)?;
+    figures(&out, &table, &report, &mc.limits)?;
     if args.study.json {
         let value = json!({
             "cases": summary.total,
@@ -371,7 +274,7 @@ pub fn montecarlo(args: &MonteCarloArgs) -> Result<(), Failure> {
              wrote {}, {}, summary.csv, exceedance.csv, convergence.csv, summary.json and the \
              histogram_*/exceedance_* figures in {}",
             summary.total,
-            study.points(),
+            mc.study.points(),
             args.runs,
             summary.ran,
             summary.skipped,
@@ -391,7 +294,7 @@ fn estimate_json(e: &Estimate) -> serde_json::Value {
 
 pub fn sensitivity(args: &SensitivityArgs) -> Result<(), Failure> {
     let setup = setup(&args.config)?;
-    let c = check(&setup, &args.study, &args.dists)?;
+    let c = mc_options(&args.study, 0, &args.dists).check(&setup)?;
     let study = Sensitivity {
         base_samples: args.samples,
         seed: args.study.seed,

@@ -20,6 +20,7 @@ pub mod preset;
 pub mod record;
 pub mod schema;
 pub mod source;
+pub mod study;
 pub mod sweep;
 pub mod synth;
 

@@ -86,6 +86,31 @@ pub const TIMESERIES_HEADER: [&str; 18] = [
     "gust_r_deg_s",
 ];
 
+/// One sample's values in the order of [`TIMESERIES_HEADER`].
+pub fn sample_values(s: &Sample) -> [f64; TIMESERIES_HEADER.len()] {
+    let m = &s.moments;
+    [
+        s.t_s,
+        s.yaw_deg,
+        s.beta_deg,
+        s.roll_deg,
+        s.yaw_rate_deg_s,
+        s.roll_rate_deg_s,
+        m.aero_yaw_n_m,
+        m.yaw_damping_n_m,
+        m.yaw_coupling_n_m,
+        m.aero_roll_n_m,
+        m.roll_damping_n_m,
+        m.restoring_n_m,
+        m.roll_coupling_n_m,
+        s.wind_speed_m_s,
+        s.wind_heading_deg,
+        s.gust_u_m_s,
+        s.gust_v_m_s,
+        s.gust_r_deg_s,
+    ]
+}
+
 /// The samples of a run as CSV text.
 ///
 /// # Errors
@@ -94,28 +119,7 @@ pub fn timeseries_csv(samples: &[Sample]) -> Result<Vec<u8>, csv::Error> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(TIMESERIES_HEADER)?;
     for s in samples {
-        let m = &s.moments;
-        let row = [
-            s.t_s,
-            s.yaw_deg,
-            s.beta_deg,
-            s.roll_deg,
-            s.yaw_rate_deg_s,
-            s.roll_rate_deg_s,
-            m.aero_yaw_n_m,
-            m.yaw_damping_n_m,
-            m.yaw_coupling_n_m,
-            m.aero_roll_n_m,
-            m.roll_damping_n_m,
-            m.restoring_n_m,
-            m.roll_coupling_n_m,
-            s.wind_speed_m_s,
-            s.wind_heading_deg,
-            s.gust_u_m_s,
-            s.gust_v_m_s,
-            s.gust_r_deg_s,
-        ];
-        w.write_record(row.iter().map(|v| format!("{v}")))?;
+        w.write_record(sample_values(s).iter().map(|v| format!("{v}")))?;
     }
     w.into_inner().map_err(|e| csv::Error::from(e.into_error()))
 }

@@ -22,6 +22,7 @@
 //!
 //! This module depends on nothing else in its crate.
 
+mod batch;
 mod manifest;
 mod plan;
 mod resume;
@@ -33,9 +34,10 @@ mod tests;
 
 use std::path::PathBuf;
 
+pub use batch::{read_rows_parquet, rows_parquet, write_study};
 pub use manifest::{MANIFEST_FORMAT, Manifest, ManifestAxis, read_manifest};
 pub use plan::{Combine, Plan};
-pub use run::{Progress, SweepOptions, SweepSummary, run_sweep, worker_threads};
+pub use run::{Progress, SweepOptions, SweepSummary, run_range, run_sweep, worker_threads};
 pub use sink::{CaseStatus, CsvTable, Row, read_csv_rows, read_study};
 pub use spec::{Axis, Bounds, parse_values};
 

@@ -1,6 +1,7 @@
 //! Running a study: options, summary, and the chunked parallel loop.
 
 use std::fs::{self, File};
+use std::ops::Range;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -8,7 +9,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use rayon::prelude::*;
 
 use super::resume::{Paths, State, io_err, recover, scan_rows, state};
-use super::sink::{CsvSink, Outcome, ParquetSink, header};
+use super::sink::{CsvSink, Outcome, ParquetSink, Row, header};
 use super::{
     CHUNK_CASES, CSV_FILE, CaseRunner, Manifest, PARQUET_FILE, Plan, SweepError, read_manifest,
 };
@@ -141,6 +142,74 @@ fn run_case(
     (inputs, outcome)
 }
 
+/// Runs the cases `range` in parallel on `pool`, in case order; None when
+/// `cancel` was set before every case had started (a running case finishes).
+fn run_chunk(
+    pool: &rayon::ThreadPool,
+    plan: &Plan,
+    runner: &dyn CaseRunner,
+    range: Range<usize>,
+    cancel: Option<&AtomicBool>,
+) -> Option<Vec<(Vec<f64>, Outcome)>> {
+    let n_values = runner.columns().len();
+    let cancelled = || cancel.is_some_and(|c| c.load(Ordering::SeqCst));
+    pool.install(|| {
+        range
+            .into_par_iter()
+            .map(|i| (!cancelled()).then(|| run_case(plan, runner, i, n_values)))
+            .collect()
+    })
+}
+
+fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, SweepError> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(worker_threads(threads))
+        .thread_name(|i| format!("study-{i}"))
+        .build()
+        .map_err(|e| SweepError::Pool(e.to_string()))
+}
+
+/// Runs the cases `range` of `plan` (a batch of a study run in pieces) on
+/// `threads` threads, and returns their rows in case order, as [`run_sweep`]
+/// would write them; None when `cancel` stopped it.
+///
+/// # Errors
+/// The range reaches past the plan, or the threads cannot start.
+pub fn run_range(
+    plan: &Plan,
+    runner: &dyn CaseRunner,
+    range: Range<usize>,
+    threads: Option<usize>,
+    cancel: Option<&AtomicBool>,
+) -> Result<Option<Vec<Row>>, SweepError> {
+    if range.start > range.end || range.end > plan.len() {
+        return Err(SweepError::Plan(format!(
+            "cases {}..{} are not within the study's {} cases",
+            range.start,
+            range.end,
+            plan.len()
+        )));
+    }
+    check_columns(&plan.keys(), &runner.columns())?;
+    let pool = pool(threads)?;
+    let n_values = runner.columns().len();
+    let mut rows = Vec::with_capacity(range.len());
+    let mut next = range.start;
+    while next < range.end {
+        let end = (next + CHUNK_CASES).min(range.end);
+        let Some(outcomes) = run_chunk(&pool, plan, runner, next..end, cancel) else {
+            return Ok(None);
+        };
+        rows.extend(
+            (next..end)
+                .zip(outcomes)
+                .map(|(case, (inputs, outcome))| Row::new(case as u64, inputs, outcome, n_values)),
+        );
+        next = end;
+    }
+    Ok(Some(rows))
+}
+
 /// Runs every case of `plan` not yet in `opts.out_dir`, in parallel, writing
 /// one row per case to `cases.csv` and `cases.parquet` (see the module docs).
 pub fn run_sweep(
@@ -224,11 +293,7 @@ pub fn run_sweep(
         }
         State::Empty | State::Partial => {}
     }
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(worker_threads(opts.threads))
-        .thread_name(|i| format!("study-{i}"))
-        .build()
-        .map_err(|e| SweepError::Pool(e.to_string()))?;
+    let pool = pool(opts.threads)?;
     let (mut csv, mut pq, skipped, mut failed) = if state == State::Empty {
         manifest.write(&p.dir)?;
         let file = File::create(&p.csv_partial).map_err(io_err("creating", &p.csv_partial))?;
@@ -259,12 +324,12 @@ pub fn run_sweep(
             return Ok(summary(next - skipped, skipped, failed, true));
         }
         let end = ((next / CHUNK_CASES + 1) * CHUNK_CASES).min(total);
-        let outcomes: Vec<(Vec<f64>, Outcome)> = pool.install(|| {
-            (next..end)
-                .into_par_iter()
-                .map(|i| run_case(plan, runner, i, n_values))
-                .collect()
-        });
+        let Some(outcomes) = run_chunk(&pool, plan, runner, next..end, opts.cancel) else {
+            // Cancelled within the chunk: its rows are dropped, not written
+            // as failures, and a resume runs them again.
+            csv.flush()?;
+            return Ok(summary(next - skipped, skipped, failed, true));
+        };
         for (i, (inputs, outcome)) in (next..end).zip(&outcomes) {
             csv.write_row(i, inputs, outcome, n_values)?;
             pq.push(i, inputs, outcome)?;

@@ -3,6 +3,7 @@
 use std::borrow::Cow;
 use std::fmt::Write as _;
 use std::fs::File;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -49,6 +50,27 @@ pub struct Row {
 }
 
 impl Row {
+    /// The row of case `case` with the values of its keys and its outcome
+    /// of `n_values` values, as it reads back from the files.
+    pub(super) fn new(case: u64, inputs: Vec<f64>, outcome: Outcome, n_values: usize) -> Row {
+        match outcome {
+            Ok(values) => Row {
+                case,
+                inputs,
+                values,
+                status: CaseStatus::Ok,
+                error: String::new(),
+            },
+            Err(error) => Row {
+                case,
+                inputs,
+                values: vec![None; n_values],
+                status: CaseStatus::Failed,
+                error: one_line(&error).into_owned(),
+            },
+        }
+    }
+
     pub(super) fn outcome(&self) -> Outcome {
         match self.status {
             CaseStatus::Ok => Ok(self.values.clone()),
@@ -196,8 +218,8 @@ impl CsvSink {
 /// Appends Parquet rows, buffering exactly one row group of [`ROW_GROUP_ROWS`]
 /// rows and handing it to the writer as a single batch, so that the bytes do
 /// not depend on how rows arrived (threads, chunks, resume).
-pub(super) struct ParquetSink {
-    writer: ArrowWriter<File>,
+pub(super) struct ParquetSink<W: Write + Send = File> {
+    writer: ArrowWriter<W>,
     path: PathBuf,
     schema: SchemaRef,
     case: UInt64Builder,
@@ -208,13 +230,14 @@ pub(super) struct ParquetSink {
     buffered: usize,
 }
 
-impl ParquetSink {
+impl<W: Write + Send> ParquetSink<W> {
+    /// A sink writing to `file`; `path` names it in messages.
     pub(super) fn new(
-        file: File,
+        file: W,
         path: &Path,
         keys: &[String],
         columns: &[String],
-    ) -> Result<ParquetSink, SweepError> {
+    ) -> Result<ParquetSink<W>, SweepError> {
         let mut fields = vec![Field::new("case", DataType::UInt64, false)];
         fields.extend(keys.iter().map(|k| Field::new(k, DataType::Float64, false)));
         fields.extend(
@@ -313,17 +336,21 @@ impl ParquetSink {
         self.writer.flush().map_err(|e| self.parquet_err(e))
     }
 
-    /// Writes the last row group and the footer, and syncs the file to disk.
-    pub(super) fn finish(mut self) -> Result<(), SweepError> {
+    /// Writes the last row group and the footer; returns the writer.
+    pub(super) fn into_inner(mut self) -> Result<W, SweepError> {
         self.flush_group()?;
         let path = self.path.clone();
-        let file = self
-            .writer
+        self.writer
             .into_inner()
-            .map_err(|source| SweepError::Parquet {
-                path: path.clone(),
-                source,
-            })?;
+            .map_err(|source| SweepError::Parquet { path, source })
+    }
+}
+
+impl ParquetSink<File> {
+    /// Writes the last row group and the footer, and syncs the file to disk.
+    pub(super) fn finish(self) -> Result<(), SweepError> {
+        let path = self.path.clone();
+        let file = self.into_inner()?;
         file.sync_all().map_err(|source| SweepError::Io {
             action: "syncing",
             path,

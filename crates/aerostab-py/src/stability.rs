@@ -1,0 +1,114 @@
+//! `stability`: the equilibrium, state matrix and modes at the mean wind,
+//! and with `turbulence=True` the linearised stationary response and its
+//! spectra.
+
+use aerostab::Model;
+use aerostab::stability::turbulence::{response_spectra, stationary_response};
+use aerostab::stability::{analyse, steady};
+use aerostab::wind::Spectrum;
+use numpy::PyArray1;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use pythonize::pythonize;
+use serde_json::json;
+
+use crate::config::Config;
+use crate::simulate::model_error;
+use crate::{config_error, detached, run_error};
+
+/// The frequencies of the response spectra: 10⁻⁴ to 10 Hz, 50 per decade.
+fn frequencies_hz() -> Vec<f64> {
+    (0..=250)
+        .map(|k| 10f64.powf(-4.0 + f64::from(k) / 50.0))
+        .collect()
+}
+
+/// The stability analysis of `config` at its mean wind, as a dict.
+#[pyfunction]
+#[pyo3(signature = (config, turbulence = false))]
+pub fn stability<'py>(
+    py: Python<'py>,
+    config: &Config,
+    turbulence: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let loaded = config.loaded()?;
+    let name = loaded.name().to_owned();
+    let (aerostat, run) = loaded.inputs().map_err(|e| config_error(e.to_string()))?;
+    let wind = run.wind.mean();
+    let model = Model::new(&aerostat, run.pitch_rad).map_err(|e| model_error(&loaded, &e))?;
+    let spec = if turbulence {
+        Some(
+            loaded
+                .turbulence_spec()
+                .map_err(|e| config_error(e.to_string()))?
+                .ok_or_else(|| {
+                    config_error(format!(
+                        "{name}: turbulence=True needs a [wind.turbulence] table (severity, \
+                         sigma_m_s or intensity)"
+                    ))
+                })?,
+        )
+    } else {
+        None
+    };
+    let hz = frequencies_hz();
+    let result = detached(py, |_| {
+        let an = analyse(&model, &wind).map_err(|e| format!("{name}: {e}"))?;
+        let Some(spec) = &spec else {
+            return Ok::<_, String>((an, None));
+        };
+        let unstable = || {
+            format!(
+                "{name}: the equilibrium has an unstable mode ({}): there is no stationary response",
+                an.verdict
+            )
+        };
+        let mean = steady(&wind).map_err(|e| e.to_string())?;
+        let y_eq = an.equilibrium.state;
+        let rms = stationary_response(&model, mean, &y_eq, spec).ok_or_else(unstable)?;
+        let omegas: Vec<f64> = hz.iter().map(|f| 2.0 * std::f64::consts::PI * f).collect();
+        let spectra =
+            response_spectra(&model, mean, &y_eq, spec, &omegas).ok_or_else(unstable)?;
+        Ok((an, Some((rms, spectra))))
+    })?
+    .map_err(run_error)?;
+    let (an, response) = result;
+    let out = PyDict::new(py);
+    out.set_item(
+        "analysis",
+        pythonize(py, &an).map_err(|e| run_error(e.to_string()))?,
+    )?;
+    if let (Some((rms, spectra)), Some(spec)) = (response, &spec) {
+        let i = &spec.intensity;
+        let value = json!({
+            "spectrum": match spec.spectrum {
+                Spectrum::Dryden => "dryden",
+                Spectrum::VonKarman => "von_karman",
+            },
+            "sigma_u_m_s": i.sigma_u_m_s,
+            "sigma_v_m_s": i.sigma_v_m_s,
+            "scale_u_m": i.scale_u_m,
+            "scale_v_m": i.scale_v_m,
+            "body_length_m": spec.body_length_m,
+            "beta_rms_deg": rms.beta_rms_rad.to_degrees(),
+            "roll_rms_deg": rms.roll_rms_rad.to_degrees(),
+            "yaw_rate_rms_deg_s": rms.yaw_rate_rms_rad_s.to_degrees(),
+            "roll_rate_rms_deg_s": rms.roll_rate_rms_rad_s.to_degrees(),
+        });
+        let t = pythonize(py, &value).map_err(|e| run_error(e.to_string()))?;
+        let t = t.cast_into::<PyDict>()?;
+        // One-sided PSDs in hertz and degrees: Φ(f) = 2π Φ(ω), rad² → deg².
+        let per_hz =
+            |v: f64| 2.0 * std::f64::consts::PI * v * (180.0 / std::f64::consts::PI).powi(2);
+        let column = |f: fn(&aerostab::stability::turbulence::ResponseSpectrum) -> f64| {
+            PyArray1::from_vec(py, spectra.iter().map(|s| per_hz(f(s))).collect())
+        };
+        t.set_item("frequency_hz", PyArray1::from_vec(py, hz))?;
+        t.set_item("beta_psd_deg2_per_hz", column(|s| s.beta))?;
+        t.set_item("roll_psd_deg2_per_hz", column(|s| s.roll))?;
+        t.set_item("yaw_rate_psd_deg2_s2_per_hz", column(|s| s.yaw_rate))?;
+        t.set_item("roll_rate_psd_deg2_s2_per_hz", column(|s| s.roll_rate))?;
+        out.set_item("turbulence", t)?;
+    }
+    Ok(out)
+}
