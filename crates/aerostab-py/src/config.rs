@@ -30,8 +30,11 @@ impl Config {
         load(&self.name, &self.text, &self.sets).map_err(|e| config_error(e.to_string()))
     }
 
+    /// Checked as a run would check it: syntax, keys, types and values.
     fn checked(self) -> PyResult<Config> {
-        self.loaded()?;
+        self.loaded()?
+            .inputs()
+            .map_err(|e| config_error(e.to_string()))?;
         Ok(self)
     }
 }

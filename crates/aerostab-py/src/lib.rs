@@ -15,6 +15,7 @@
 //!   raises `KeyboardInterrupt` promptly; a study stops between cases.
 
 mod config;
+mod data;
 mod simulate;
 mod stability;
 mod study;
@@ -112,5 +113,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(study::run_study, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_batch, m)?)?;
     m.add_function(wrap_pyfunction!(study::finish_study, m)?)?;
+    data::register(m)?;
     Ok(())
 }

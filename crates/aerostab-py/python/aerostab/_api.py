@@ -312,12 +312,13 @@ class MonteCarloResult:
         return self.summary["points"][point]["exceedance"]
 
     def output(self, name: str, point: int = 0) -> dict[str, Any]:
-        """The summary of output `name` (e.g. ``"max_abs_roll_deg"``) at `point`."""
-        for o in self.summary["points"][point]["outputs"]:
-            if o["name"] == name:
-                return o
-        names = [o["name"] for o in self.summary["points"][point]["outputs"]]
-        raise KeyError(f"no output {name!r}; the outputs are {', '.join(names)}")
+        """The summary of output `name` (e.g. ``"max_abs_roll_deg"``) at
+        design point `point`: ``n`` and the ``mean``, ``sd``, ``p5``,
+        ``p50``, ``p95``, ``p99`` estimates, each ``{"value", "interval"}``."""
+        outputs = self.summary["points"][point]["outputs"]
+        if name not in outputs:
+            raise KeyError(f"no output {name!r}; the outputs are {', '.join(outputs)}")
+        return outputs[name]
 
 
 def _study_result(outcome: Mapping[str, Any]) -> StudyResult:

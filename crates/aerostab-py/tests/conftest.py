@@ -1,0 +1,31 @@
+"""Shared fixtures of the Python tests."""
+
+import os
+import pathlib
+
+import pytest
+
+import aerostab
+
+ROOT = pathlib.Path(__file__).resolve().parents[3]
+
+
+@pytest.fixture
+def paper():
+    return aerostab.preset("paper")
+
+
+@pytest.fixture
+def minimal():
+    """examples/minimal.toml: linear yaw coefficients, no roll aerodynamics
+    and no coupling, so that from φ0 = 0 the yaw alone moves."""
+    return aerostab.Config.from_toml(ROOT / "examples" / "minimal.toml")
+
+
+@pytest.fixture
+def cli():
+    """The CLI binary scripts/test built (`cargo test` builds target/debug/aerostab)."""
+    path = os.environ.get("AEROSTAB_CLI", str(ROOT / "target" / "debug" / "aerostab"))
+    if not os.path.exists(path):
+        pytest.fail(f"no CLI binary at {path}: build it with `cargo build -p aerostab-cli`")
+    return path
