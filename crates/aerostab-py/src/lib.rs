@@ -84,11 +84,11 @@ where
             if finished {
                 break;
             }
-            if interrupted.is_none() {
-                if let Err(e) = py.check_signals() {
-                    cancel.store(true, Ordering::SeqCst);
-                    interrupted = Some(e);
-                }
+            if interrupted.is_none()
+                && let Err(e) = py.check_signals()
+            {
+                cancel.store(true, Ordering::SeqCst);
+                interrupted = Some(e);
             }
         }
         let out = py

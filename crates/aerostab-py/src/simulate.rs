@@ -27,7 +27,7 @@ pub fn located(config: &LoadedConfig, key: &str, value: f64, allowed: &str) -> P
 
 pub fn model_error(config: &LoadedConfig, e: &ModelError) -> PyErr {
     match e {
-        ModelError::Invalid(v) => located(config, &v.key, v.value, &v.allowed),
+        ModelError::Invalid(v) => located(config, &v.key, v.value, v.allowed),
         other => config_error(format!("{}: {other}", config.name())),
     }
 }
@@ -95,7 +95,7 @@ pub fn simulate<'py>(
     }
     let model = Model::new(&aerostat, run.pitch_rad).map_err(|e| model_error(&loaded, &e))?;
     let sim = detached(py, |_| simulate_model(&model, &run))?.map_err(|e| match e {
-        SimulationError::Invalid(v) => located(&loaded, &v.key, v.value, &v.allowed),
+        SimulationError::Invalid(v) => located(&loaded, &v.key, v.value, v.allowed),
         SimulationError::Model(m) => model_error(&loaded, &m),
         other => run_error(format!("{}: {other}", loaded.name())),
     })?;

@@ -1,5 +1,6 @@
 //! Tests of the study engine; helpers shared by the test files.
 
+mod batch;
 mod parquet_file;
 mod plan;
 mod resume;

@@ -6,8 +6,8 @@ use std::sync::Mutex;
 use std::sync::atomic::AtomicBool;
 
 use crate::sweep::{
-    CSV_FILE, CaseFailure, Combine, MANIFEST_FILE, PARQUET_FILE, Plan, Progress, SweepError,
-    run_sweep,
+    CHUNK_CASES, CSV_FILE, CaseFailure, Combine, MANIFEST_FILE, PARQUET_FILE, Plan, Progress,
+    SweepError, run_sweep,
 };
 
 use super::{Toy, big_plan, opts, plan, read, run, small_plan};
@@ -65,7 +65,10 @@ fn kill_and_resume_gives_identical_files() {
     };
     let s = run(&p, &Toy::cancelling(3000, &flag), &first).unwrap();
     assert!(s.interrupted);
-    assert!(s.ran >= 3000 && s.ran < 20_000, "{s:?}");
+    // The flag rises at the 3000th case, in the chunk 2816..3072: the cases
+    // of that chunk not yet started are skipped, and the chunk is dropped
+    // (not written as failures), so the study stops after 11 whole chunks.
+    assert_eq!(s.ran, 11 * CHUNK_CASES, "{s:?}");
     assert_eq!(s.csv_path, dir.join(CSV_PARTIAL));
     assert!(!dir.join(CSV_FILE).exists() && !dir.join(PARQUET_FILE).exists());
     assert!(dir.join(PARQUET_PARTIAL).exists() && dir.join(MANIFEST_FILE).exists());
