@@ -14,7 +14,7 @@ use aerostab_io::study::{
 use aerostab_io::sweep::{CSV_FILE, CaseStatus, PARQUET_FILE, Row, SweepSummary, read_study};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PyDict, PyList};
+use pyo3::types::{PyBytes, PyDict};
 use pythonize::pythonize;
 use serde_json::{Value, json};
 
@@ -160,7 +160,7 @@ pub fn finish_study<'py>(
     py: Python<'py>,
     spec: &str,
     out_dir: PathBuf,
-    parts: &Bound<'py, PyList>,
+    parts: Vec<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let study = prepare(spec)?;
     let mut sources: Vec<(String, Vec<u8>)> = Vec::with_capacity(parts.len());

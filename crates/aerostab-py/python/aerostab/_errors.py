@@ -14,3 +14,9 @@ class ConfigError(AerostabError, ValueError):
 class RunError(AerostabError, RuntimeError):
     """A run or study that failed on valid input: the integration, a file
     that cannot be written (the CLI's exit code 1)."""
+
+
+# Shown as aerostab.ConfigError, where users catch them.
+for _cls in (AerostabError, ConfigError, RunError):
+    _cls.__module__ = "aerostab"
+del _cls

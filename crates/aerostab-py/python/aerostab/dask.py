@@ -55,7 +55,10 @@ def _batch(
     """One batch, run in a worker: the rows' Parquet bytes, or with `path`
     the path they were written to."""
     out = _core.run_batch(spec, start, end, threads, path)
-    return path if out is None else out
+    if out is None:
+        assert path is not None
+        return path
+    return out
 
 
 @contextlib.contextmanager
@@ -176,11 +179,14 @@ def _run(
         finally:
             for future in futures:
                 future.release()
+    if any(r is None for r in results):
+        raise RuntimeError("aerostab.dask: a batch returned no rows")
+    parts = [r for r in results if r is not None]
     if path is not None:
-        outcome = _core.finish_study(spec, path, results)
+        outcome = _core.finish_study(spec, path, parts)
         return _read_table(os.path.join(path, PARQUET_FILE)), outcome
     with tempfile.TemporaryDirectory(prefix="aerostab-") as tmp:
-        outcome = _core.finish_study(spec, tmp, results)
+        outcome = _core.finish_study(spec, tmp, parts)
         return _read_table(os.path.join(tmp, PARQUET_FILE)), outcome
 
 
