@@ -254,15 +254,8 @@ pub fn montecarlo(args: &MonteCarloArgs) -> Result<(), Failure> {
     write_report(&report, &out).map_err(|e| Failure::run(e.to_string()))?;
     figures(&out, &table, &report, &mc.limits)?;
     if args.study.json {
-        let value = json!({
-            "cases": summary.total,
-            "ran": summary.ran,
-            "skipped_resumed": summary.skipped,
-            "failed": summary.failed,
-            "csv": summary.csv_path,
-            "parquet": summary.parquet_path,
-            "report": report.to_json(),
-        });
+        let mut value = summary.to_json();
+        value["report"] = report.to_json();
         println!(
             "{}",
             serde_json::to_string_pretty(&value).unwrap_or_default()

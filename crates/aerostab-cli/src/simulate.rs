@@ -6,7 +6,7 @@ use aerostab::Model;
 use aerostab::coefficients::RangePolicy;
 use aerostab::dynamics::ModelError;
 use aerostab::simulation::{Simulation, SimulationError, simulate_model};
-use aerostab_io::output::{timeseries_csv, write_atomic};
+use aerostab_io::output::{run_summary, timeseries_csv, write_atomic};
 use aerostab_io::{LoadedConfig, load};
 use serde_json::json;
 
@@ -126,17 +126,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
             );
         }
     }
-    let summary = json!({
-        "source": config.name(),
-        "metrics": sim.metrics,
-        "derived": sim.derived,
-        "out_of_range": sim.out_of_range,
-        "integration": {
-            "accepted_steps": sim.stats.accepted_steps,
-            "rejected_steps": sim.stats.rejected_steps,
-            "rhs_evaluations": sim.stats.rhs_evaluations,
-        },
-    });
+    let summary = run_summary(config.name(), &sim);
     if let Some(dir) = &args.out {
         write_outputs(
             dir,

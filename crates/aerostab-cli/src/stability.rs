@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use aerostab::Model;
-use aerostab::stability::turbulence::{ResponseSpectrum, response_spectra, stationary_response};
+use aerostab::stability::turbulence::{response_spectra, stationary_response};
 use aerostab::stability::{
     Analysis, Mode, analyse, find_crossing, nonlinear_check, steady, step_check,
 };
@@ -254,15 +254,8 @@ fn turbulence(
     let hz = spectrum_frequencies_hz();
     let omegas: Vec<f64> = hz.iter().map(|f| 2.0 * std::f64::consts::PI * f).collect();
     let spectra = response_spectra(model, mean, &y_eq, &spec, &omegas).ok_or_else(unstable)?;
-    // One-sided in hertz and degrees: Φ(f) = 2π Φ(ω), rad² → deg².
-    let per_hz = |v: f64| 2.0 * std::f64::consts::PI * v * (180.0 / std::f64::consts::PI).powi(2);
-    let columns = |f: fn(&ResponseSpectrum) -> f64| -> Vec<f64> {
-        spectra.iter().map(|s| per_hz(f(s))).collect()
-    };
-    let beta = columns(|s| s.beta);
-    let roll = columns(|s| s.roll);
-    let yaw_rate = columns(|s| s.yaw_rate);
-    let roll_rate = columns(|s| s.roll_rate);
+    let column = |k: usize| -> Vec<f64> { spectra.iter().map(|s| s.per_hz_deg().1[k]).collect() };
+    let (beta, roll, yaw_rate, roll_rate) = (column(0), column(1), column(2), column(3));
     let peak = |v: &[f64]| {
         let i = (0..v.len())
             .max_by(|&a, &b| v[a].total_cmp(&v[b]))

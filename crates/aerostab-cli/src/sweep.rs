@@ -159,15 +159,7 @@ pub fn sweep(args: &SweepArgs) -> Result<(), Failure> {
             None,
         )?;
     }
-    let report = json!({
-        "cases": summary.total,
-        "ran": summary.ran,
-        "skipped_resumed": summary.skipped,
-        "failed": summary.failed,
-        "interrupted": summary.interrupted,
-        "csv": summary.csv_path,
-        "parquet": summary.parquet_path,
-    });
+    let report = summary.to_json();
     if args.json {
         println!(
             "{}",

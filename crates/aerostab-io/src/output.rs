@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-use aerostab::simulation::Sample;
+use aerostab::simulation::{Sample, Simulation};
 
 /// Temporary files being written now, so that an interrupted process can
 /// remove them ([`remove_unfinished`]) instead of leaving hidden files.
@@ -122,4 +122,20 @@ pub fn timeseries_csv(samples: &[Sample]) -> Result<Vec<u8>, csv::Error> {
         w.write_record(sample_values(s).iter().map(|v| format!("{v}")))?;
     }
     w.into_inner().map_err(|e| csv::Error::from(e.into_error()))
+}
+
+/// What `simulate --json` prints of a run: its source, metrics, derived
+/// quantities, coefficient range excursions and integration counts.
+pub fn run_summary(source: &str, sim: &Simulation) -> serde_json::Value {
+    serde_json::json!({
+        "source": source,
+        "metrics": sim.metrics,
+        "derived": sim.derived,
+        "out_of_range": sim.out_of_range,
+        "integration": {
+            "accepted_steps": sim.stats.accepted_steps,
+            "rejected_steps": sim.stats.rejected_steps,
+            "rhs_evaluations": sim.stats.rhs_evaluations,
+        },
+    })
 }

@@ -26,8 +26,8 @@ use crate::montecarlo::{
     summarise,
 };
 use crate::sweep::{
-    Axis, CaseFailure, CaseRunner, Combine, CsvTable, Plan, Progress, Row, SweepError,
-    SweepOptions, SweepSummary, run_range, run_sweep,
+    CaseFailure, CaseRunner, Combine, CsvTable, Plan, Progress, Row, SweepError, SweepOptions,
+    SweepSummary, run_range, run_sweep,
 };
 
 /// Why a study cannot run: its input (a message naming the option, as the
@@ -128,12 +128,8 @@ pub fn design(vary: &[String], zip: bool) -> Result<Option<Plan>, StudyError> {
     if vary.is_empty() {
         return Ok(None);
     }
-    let axes: Vec<Axis> = vary
-        .iter()
-        .map(|v| Axis::parse(v).map_err(|e| StudyError::Input(e.to_string())))
-        .collect::<Result<_, _>>()?;
     let combine = if zip { Combine::Zip } else { Combine::Grid };
-    Plan::new(axes, combine)
+    Plan::from_args(vary, combine)
         .map(Some)
         .map_err(|e| StudyError::Input(e.to_string()))
 }

@@ -5,13 +5,12 @@ use aerostab::dynamics::ModelError;
 use aerostab::simulation::{SimulationError, simulate_model};
 use aerostab::wind::{Wind, WindSeries};
 use aerostab_io::LoadedConfig;
-use aerostab_io::output::{TIMESERIES_HEADER, sample_values};
+use aerostab_io::output::{TIMESERIES_HEADER, run_summary, sample_values};
 use numpy::PyArray1;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyInt};
 use pythonize::pythonize;
-use serde_json::json;
 
 use crate::config::Config;
 use crate::{config_error, detached, run_error};
@@ -110,22 +109,9 @@ pub fn simulate<'py>(
     for (name, values) in TIMESERIES_HEADER.iter().zip(columns) {
         arrays.set_item(*name, PyArray1::from_vec(py, values))?;
     }
-    let out = PyDict::new(py);
-    out.set_item("source", loaded.name())?;
+    let out = pythonize(py, &run_summary(loaded.name(), &sim))
+        .map_err(|e| run_error(e.to_string()))?
+        .cast_into::<PyDict>()?;
     out.set_item("columns", arrays)?;
-    let rest = json!({
-        "metrics": sim.metrics,
-        "derived": sim.derived,
-        "out_of_range": sim.out_of_range,
-        "integration": {
-            "accepted_steps": sim.stats.accepted_steps,
-            "rejected_steps": sim.stats.rejected_steps,
-            "rhs_evaluations": sim.stats.rhs_evaluations,
-        },
-    });
-    let rest = pythonize(py, &rest).map_err(|e| run_error(e.to_string()))?;
-    for key in ["metrics", "derived", "out_of_range", "integration"] {
-        out.set_item(key, rest.get_item(key)?)?;
-    }
     Ok(out)
 }

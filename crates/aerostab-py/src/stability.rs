@@ -97,17 +97,14 @@ pub fn stability<'py>(
         });
         let t = pythonize(py, &value).map_err(|e| run_error(e.to_string()))?;
         let t = t.cast_into::<PyDict>()?;
-        // One-sided PSDs in hertz and degrees: Φ(f) = 2π Φ(ω), rad² → deg².
-        let per_hz =
-            |v: f64| 2.0 * std::f64::consts::PI * v * (180.0 / std::f64::consts::PI).powi(2);
-        let column = |f: fn(&aerostab::stability::turbulence::ResponseSpectrum) -> f64| {
-            PyArray1::from_vec(py, spectra.iter().map(|s| per_hz(f(s))).collect())
+        let column = |k: usize| {
+            PyArray1::from_vec(py, spectra.iter().map(|s| s.per_hz_deg().1[k]).collect())
         };
         t.set_item("frequency_hz", PyArray1::from_vec(py, hz))?;
-        t.set_item("beta_psd_deg2_per_hz", column(|s| s.beta))?;
-        t.set_item("roll_psd_deg2_per_hz", column(|s| s.roll))?;
-        t.set_item("yaw_rate_psd_deg2_s2_per_hz", column(|s| s.yaw_rate))?;
-        t.set_item("roll_rate_psd_deg2_s2_per_hz", column(|s| s.roll_rate))?;
+        t.set_item("beta_psd_deg2_per_hz", column(0))?;
+        t.set_item("roll_psd_deg2_per_hz", column(1))?;
+        t.set_item("yaw_rate_psd_deg2_s2_per_hz", column(2))?;
+        t.set_item("roll_rate_psd_deg2_s2_per_hz", column(3))?;
         out.set_item("turbulence", t)?;
     }
     Ok(out)

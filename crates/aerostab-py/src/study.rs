@@ -16,7 +16,7 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 use pythonize::pythonize;
-use serde_json::{Value, json};
+use serde_json::Value;
 
 use crate::{config_error, detached, run_error};
 
@@ -64,16 +64,8 @@ fn outcome<'py>(
     summary: &SweepSummary,
     report: Option<&McReport>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let value = json!({
-        "cases": summary.total,
-        "ran": summary.ran,
-        "skipped_resumed": summary.skipped,
-        "failed": summary.failed,
-        "interrupted": summary.interrupted,
-        "csv": summary.csv_path,
-        "parquet": summary.parquet_path,
-        "report": report.map_or(Value::Null, McReport::to_json),
-    });
+    let mut value = summary.to_json();
+    value["report"] = report.map_or(Value::Null, McReport::to_json);
     pythonize(py, &value)
         .map_err(|e| run_error(e.to_string()))?
         .cast_into::<PyDict>()

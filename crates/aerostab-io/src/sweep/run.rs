@@ -75,6 +75,21 @@ pub struct SweepSummary {
     pub parquet_path: PathBuf,
 }
 
+impl SweepSummary {
+    /// The summary as the CLI's `--json` prints it.
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "cases": self.total,
+            "ran": self.ran,
+            "skipped_resumed": self.skipped,
+            "failed": self.failed,
+            "interrupted": self.interrupted,
+            "csv": self.csv_path,
+            "parquet": self.parquet_path,
+        })
+    }
+}
+
 /// Header names must be unique and not empty; `case`, `status` and `error` are taken.
 fn check_columns(keys: &[String], columns: &[String]) -> Result<(), SweepError> {
     for (i, c) in columns.iter().enumerate() {

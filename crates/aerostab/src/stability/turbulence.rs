@@ -169,6 +169,18 @@ pub struct ResponseSpectrum {
     pub roll_rate: f64,
 }
 
+impl ResponseSpectrum {
+    /// The frequency in hertz and the spectra of β, φ, ψ̇ and φ̇ one-sided
+    /// per hertz in degrees (deg²/Hz, (deg/s)²/Hz): Φ(f) = 2π Φ(ω).
+    pub fn per_hz_deg(&self) -> (f64, [f64; 4]) {
+        let scale = std::f64::consts::TAU * (180.0 / std::f64::consts::PI).powi(2);
+        (
+            self.omega_rad_s / std::f64::consts::TAU,
+            [self.beta, self.roll, self.yaw_rate, self.roll_rate].map(|v| v * scale),
+        )
+    }
+}
+
 /// The spectra of β, φ, ψ̇ and φ̇ at each ω of `omegas_rad_s`, from the
 /// transfer function of the augmented system (see the module docs); None
 /// as for [`stationary_response`], or where iωI − Â is singular.
