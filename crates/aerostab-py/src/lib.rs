@@ -21,7 +21,7 @@ mod stability;
 mod study;
 
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{Condvar, Mutex};
+use std::sync::{Arc, Condvar, Mutex};
 use std::time::Duration;
 
 use pyo3::exceptions::PyRuntimeError;
@@ -99,6 +99,49 @@ where
             None => Ok(out),
         }
     })
+}
+
+/// Runs `work`, which cannot be stopped part-way (one integration), on a
+/// thread of its own with the GIL released, as [`detached`] does; on Ctrl-C
+/// it returns the interrupt at once and leaves the thread to finish alone,
+/// its result dropped.
+pub(crate) fn abandonable<T, F>(py: Python<'_>, work: F) -> PyResult<T>
+where
+    T: Send + 'static,
+    F: FnOnce() -> T + Send + 'static,
+{
+    let slot = Arc::new((Mutex::new(None), Condvar::new()));
+    let filled = slot.clone();
+    std::thread::Builder::new()
+        .name("aerostab-call".to_owned())
+        .spawn(move || {
+            let out = work();
+            let (lock, cvar) = &*filled;
+            *lock.lock().unwrap_or_else(|p| p.into_inner()) = Some(out);
+            cvar.notify_all();
+        })
+        .map_err(|e| PyRuntimeError::new_err(format!("cannot start a thread: {e}")))?;
+    loop {
+        let out = py.detach(|| {
+            let (lock, cvar) = &*slot;
+            let guard = lock.lock().unwrap_or_else(|p| p.into_inner());
+            let (mut guard, _) = cvar
+                .wait_timeout_while(guard, SIGNAL_POLL, |out| out.is_none())
+                .unwrap_or_else(|p| p.into_inner());
+            guard.take()
+        });
+        if let Some(out) = out {
+            return Ok(out);
+        }
+        if Arc::strong_count(&slot) == 1 {
+            // The thread is gone: it filled the slot just now, or panicked.
+            let (lock, _) = &*slot;
+            let out = lock.lock().unwrap_or_else(|p| p.into_inner()).take();
+            return out
+                .ok_or_else(|| PyRuntimeError::new_err("aerostab: the computation panicked"));
+        }
+        py.check_signals()?;
+    }
 }
 
 #[pymodule]

@@ -13,7 +13,7 @@ use pyo3::types::{PyDict, PyFloat, PyInt};
 use pythonize::pythonize;
 
 use crate::config::Config;
-use crate::{config_error, detached, run_error};
+use crate::{abandonable, config_error, run_error};
 
 /// A model or run refusal, located at its key where it has one.
 pub fn located(config: &LoadedConfig, key: &str, value: f64, allowed: &str) -> PyErr {
@@ -93,7 +93,7 @@ pub fn simulate<'py>(
         run.wind = w;
     }
     let model = Model::new(&aerostat, run.pitch_rad).map_err(|e| model_error(&loaded, &e))?;
-    let sim = detached(py, |_| simulate_model(&model, &run))?.map_err(|e| match e {
+    let sim = abandonable(py, move || simulate_model(&model, &run))?.map_err(|e| match e {
         SimulationError::Invalid(v) => located(&loaded, &v.key, v.value, v.allowed),
         SimulationError::Model(m) => model_error(&loaded, &m),
         other => run_error(format!("{}: {other}", loaded.name())),

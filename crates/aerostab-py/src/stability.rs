@@ -14,7 +14,7 @@ use serde_json::json;
 
 use crate::config::Config;
 use crate::simulate::model_error;
-use crate::{config_error, detached, run_error};
+use crate::{abandonable, config_error, run_error};
 
 /// The frequencies of the response spectra: 10⁻⁴ to 10 Hz, 50 per decade.
 fn frequencies_hz() -> Vec<f64> {
@@ -52,9 +52,10 @@ pub fn stability<'py>(
         None
     };
     let hz = frequencies_hz();
-    let result = detached(py, |_| {
+    let (omegas, for_work) = (hz.clone(), spec.clone());
+    let result = abandonable(py, move || {
         let an = analyse(&model, &wind).map_err(|e| format!("{name}: {e}"))?;
-        let Some(spec) = &spec else {
+        let Some(spec) = &for_work else {
             return Ok::<_, String>((an, None));
         };
         let unstable = || {
@@ -66,7 +67,7 @@ pub fn stability<'py>(
         let mean = steady(&wind).map_err(|e| e.to_string())?;
         let y_eq = an.equilibrium.state;
         let rms = stationary_response(&model, mean, &y_eq, spec).ok_or_else(unstable)?;
-        let omegas: Vec<f64> = hz.iter().map(|f| 2.0 * std::f64::consts::PI * f).collect();
+        let omegas: Vec<f64> = omegas.iter().map(|f| std::f64::consts::TAU * f).collect();
         let spectra =
             response_spectra(&model, mean, &y_eq, spec, &omegas).ok_or_else(unstable)?;
         Ok((an, Some((rms, spectra))))

@@ -245,6 +245,35 @@ def test_ctrl_c_stops_a_study_and_resume_finishes_it(tmp_path):
     assert 0 < done_before < 20000
 
 
+def test_ctrl_c_interrupts_one_long_run():
+    # One integration of 4 × 10⁵ s in turbulence (about 30 s: 1.6 s per
+    # 2 × 10⁴ s here) cannot stop part-way; the call returns
+    # KeyboardInterrupt at once and leaves it to finish alone.
+    script = textwrap.dedent(
+        """
+        import sys, time, aerostab
+        config = aerostab.preset().with_values(
+            {"run.duration_s": 4e5, "run.output_interval_s": 100.0,
+             "wind.turbulence.intensity": 0.1})
+        print("ready", flush=True)
+        start = time.monotonic()
+        try:
+            aerostab.simulate(config)
+        except KeyboardInterrupt:
+            print("interrupted", time.monotonic() - start, flush=True)
+            sys.exit(3)
+        print("finished", time.monotonic() - start, flush=True)
+        """
+    )
+    proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    assert proc.stdout.readline().strip() == "ready"
+    time.sleep(1.0)
+    proc.send_signal(signal.SIGINT)
+    line = proc.stdout.readline().split()
+    assert proc.wait(timeout=60) == 3, line
+    assert line[0] == "interrupted"
+
+
 def test_resume_gives_the_bytes_of_one_run(paper, tmp_path):
     vary = {"run.beta0_deg": "linspace(1,60,600)"}
     whole = tmp_path / "whole"
