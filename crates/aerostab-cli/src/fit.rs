@@ -5,11 +5,10 @@
 use std::path::Path;
 
 use aerostab::coefficients::{Coefficient, VariableUnit};
-use aerostab::fitting::{
-    self, Comparison, Fit, FitOptions, MAX_COMPARE_POINTS, NEAR_ZERO_FRACTION, Order,
-};
-use aerostab_io::aero_data::{self, AeroData, CaseMap, CsvColumns, FoamCase, FoamSelection};
-use aerostab_io::coefficient_toml::{AERO_KEYS, polynomial_snippet, read_reference};
+use aerostab::fitting::{self, Comparison, Fit, MAX_COMPARE_POINTS, NEAR_ZERO_FRACTION};
+use aerostab_io::aero_data::{AeroData, FoamCase};
+use aerostab_io::coefficient_toml::read_reference;
+use aerostab_io::data_commands::{self, CV_RULE, CommandError, FitRequest, Fitted};
 use aerostab_io::output::write_atomic;
 use serde_json::json;
 
@@ -22,207 +21,65 @@ const CURVE_POINTS: usize = 201;
 /// Rows of the comparison table printed (the JSON has every grid point).
 const TABLE_ROWS: usize = 11;
 
-/// The rule `order auto` follows, as printed.
-const CV_RULE: &str = "the smallest order whose CV RMSE is within one standard error of the lowest";
 /// The paper's caveat to Figure 5.
 const CAVEAT: &str = "where the baseline is near zero the relative difference is not the \
 measure (it grows without bound as the baseline crosses zero); judge those x by the absolute \
 difference";
 
-fn parse_unit(s: &str) -> Result<VariableUnit, Failure> {
-    match s {
-        "deg" => Ok(VariableUnit::Deg),
-        "rad" => Ok(VariableUnit::Rad),
-        "deg_s" => Ok(VariableUnit::DegS),
-        "rad_s" => Ok(VariableUnit::RadS),
-        _ => Err(Failure::input(format!(
-            "--unit {s}: expected deg, rad, deg_s or rad_s"
-        ))),
-    }
-}
-
-fn parse_order(s: &str) -> Result<Order, Failure> {
-    if s == "auto" {
-        return Ok(Order::Auto);
-    }
-    s.parse::<usize>()
-        .ok()
-        .filter(|&n| n >= 1)
-        .map(Order::Fixed)
-        .ok_or_else(|| Failure::input(format!("--order {s}: expected a whole number ≥ 1 or auto")))
-}
-
-/// The data to fit, and the OpenFOAM cases it came from (if any).
-fn read_data(args: &FitArgs) -> Result<(String, AeroData, Vec<FoamCase>), Failure> {
-    let input = |e: aero_data::AeroDataError| Failure::input(e.to_string());
-    let (source, mut data, cases) = match (&args.data, &args.openfoam) {
-        (Some(_), Some(_)) => {
-            return Err(Failure::input(
-                "give either a CSV file or --openfoam DIR, not both",
-            ));
-        }
-        (None, None) => {
-            return Err(Failure::input(
-                "no data: give a CSV file (with --x and --y) or --openfoam DIR",
-            ));
-        }
-        (Some(path), None) => {
-            let (Some(x), Some(y)) = (&args.x, &args.y) else {
-                return Err(Failure::input("a CSV file needs --x COLUMN and --y COLUMN"));
-            };
-            let columns = CsvColumns {
-                x,
-                y,
-                weights: args.weights.as_deref(),
-            };
-            let data = aero_data::read_csv(path, &columns).map_err(input)?;
-            (path.display().to_string(), data, Vec::new())
-        }
-        (None, Some(root)) => {
-            let map = match (&args.map, &args.pattern) {
-                (Some(file), None) => CaseMap::File(file.clone()),
-                (None, Some(pattern)) => CaseMap::Pattern(pattern.clone()),
-                _ => {
-                    return Err(Failure::input(
-                        "--openfoam needs one of --map FILE (case,x) or --pattern PAT (e.g. beta_{x})",
-                    ));
-                }
-            };
-            let column = args.column.as_deref().ok_or_else(|| {
-                Failure::input("--openfoam needs --column NAME (e.g. CmYaw or moment:total_z)")
-            })?;
-            let last = args.last.ok_or_else(|| {
-                Failure::input(
-                    "--openfoam needs --last N: the rows averaged at the end of each case",
-                )
-            })?;
-            if args.weights.is_some() {
-                return Err(Failure::input("--weights is for CSV data"));
-            }
-            let selection = FoamSelection { column, last };
-            let (data, cases) = aero_data::read_openfoam(root, &map, &selection).map_err(input)?;
-            (root.display().to_string(), data, cases)
-        }
-    };
-    match (args.moment, args.dynamic_pressure_pa, args.volume_m3) {
-        (true, Some(q), Some(v)) => data.moments_to_coefficients(q, v).map_err(input)?,
-        (true, _, _) => {
-            return Err(Failure::input(
-                "--moment needs --dynamic-pressure-pa Q and --volume-m3 V (C = M / (q V))",
-            ));
-        }
-        (false, None, None) => {}
-        (false, _, _) => {
-            return Err(Failure::input(
-                "--dynamic-pressure-pa and --volume-m3 convert moments: add --moment",
-            ));
+/// The data commands' refusals keep their exit codes: 2 for input, 1 for a run.
+impl From<CommandError> for Failure {
+    fn from(e: CommandError) -> Self {
+        match e {
+            CommandError::Run(m) => Failure::run(m),
+            other => Failure::input(other.to_string()),
         }
     }
-    Ok((source, data, cases))
 }
 
 /// `aerostab fit`.
 pub fn fit(args: &FitArgs) -> Result<(), Failure> {
-    let unit = parse_unit(&args.unit)?;
-    let order = parse_order(&args.order)?;
-    if !AERO_KEYS.contains(&args.key.as_str()) {
-        return Err(Failure::input(format!(
-            "--key {}: expected one of {}",
-            args.key,
-            AERO_KEYS.join(", ")
-        )));
-    }
-    let (source, data, cases) = read_data(args)?;
-    let options = FitOptions {
-        order,
-        odd_only: args.odd,
+    let request = FitRequest {
+        data: args.data.as_deref(),
+        x: args.x.as_deref(),
+        y: args.y.as_deref(),
+        weights: args.weights.as_deref(),
+        order: &args.order,
+        odd: args.odd,
         through_origin: args.through_origin,
+        unit: &args.unit,
+        key: &args.key,
+        moment: args.moment,
+        dynamic_pressure_pa: args.dynamic_pressure_pa,
+        volume_m3: args.volume_m3,
+        openfoam: args.openfoam.as_deref(),
+        map: args.map.as_deref(),
+        pattern: args.pattern.as_deref(),
+        column: args.column.as_deref(),
+        last: args.last,
     };
-    let f = fitting::fit(&data.x, &data.y, data.weights.as_deref(), &options)
-        .map_err(|e| Failure::input(format!("{source}: {e}")))?;
-
-    let x_name = args.x.clone().unwrap_or_else(|| "x".to_owned());
-    let y_name = args
-        .y
-        .clone()
-        .or_else(|| args.column.clone())
-        .unwrap_or_else(|| "C".to_owned());
-    let terms = match (args.odd, args.through_origin) {
-        (true, _) => "odd terms",
-        (false, true) => "no a0",
-        (false, false) => "all terms",
-    };
-    let s = &f.statistics;
-    let comment = vec![
-        format!(
-            "aerostab fit: {y_name} against {x_name} from {source}, {} points",
-            s.n
-        ),
-        format!(
-            "order {} ({terms}); MAE {:.4e}, RMSE {:.4e}, R² {:.6}",
-            f.order, s.mae, s.rmse, s.r_squared
-        ),
-    ];
-    let snippet = polynomial_snippet(&args.key, &f.coefficients, unit, f.fit_range, &comment);
-    // A fit the coefficient model would refuse (non-finite terms) is a failed run.
-    Coefficient::polynomial(f.coefficients.clone(), unit, f.fit_range)
-        .map_err(|e| Failure::run(format!("the fitted coefficient is not usable: {e}")))?;
-
-    let cv_json = f.cross_validation.as_ref().map(|cv| {
-        json!({
-            "folds": cv.folds,
-            "rule": CV_RULE,
-            "best_order": cv.best_order,
-            "chosen_order": cv.chosen_order,
-            "rows": cv.rows.iter().map(|r| json!({
-                "order": r.order,
-                "cv_rmse": r.cv_rmse,
-                "cv_rmse_se": r.cv_rmse_se,
-                "training_rmse": r.training_rmse,
-            })).collect::<Vec<_>>(),
-        })
-    });
-    let summary = json!({
-        "source": source,
-        "x_column": x_name,
-        "y_column": y_name,
-        "variable_unit": unit.symbol(),
-        "key": args.key,
-        "order": f.order,
-        "odd_only": args.odd,
-        "through_origin": args.through_origin,
-        "weighted": data.weights.is_some(),
-        "coefficients": f.coefficients,
-        "standard_errors": f.standard_errors,
-        "fit_range": [f.fit_range.0, f.fit_range.1],
-        "statistics": {
-            "n": s.n,
-            "mae": s.mae,
-            "rmse": s.rmse,
-            "r_squared": s.r_squared,
-            "max_abs_error": s.max_abs_error,
-            "max_error_at_x": s.max_error_x,
-        },
-        "cross_validation": cv_json,
-        "cases": cases.iter().map(|c| json!({
-            "case": c.case.display().to_string(),
-            "x": c.x,
-            "y": c.y,
-            "file": c.file.display().to_string(),
-        })).collect::<Vec<_>>(),
-        "toml": snippet,
-    });
-
+    let fitted = data_commands::fit(&request)?;
+    let Fitted {
+        source,
+        data,
+        cases,
+        fit: f,
+        unit,
+        x_name,
+        y_name,
+        terms,
+        snippet,
+        summary,
+    } = &fitted;
     if let Some(dir) = &args.out {
-        write_fit_outputs(dir, &snippet, &f, &data, &x_name, &y_name, unit)?;
+        write_fit_outputs(dir, snippet, f, data, x_name, y_name, *unit)?;
     }
     if args.json {
         println!(
             "{}",
-            serde_json::to_string_pretty(&summary).unwrap_or_default()
+            serde_json::to_string_pretty(summary).unwrap_or_default()
         );
     } else {
-        print_fit(&source, &x_name, &y_name, unit, terms, &f, &cases, &snippet);
+        print_fit(source, x_name, y_name, *unit, terms, f, cases, snippet);
         if let Some(dir) = &args.out {
             println!("wrote {}/fit.toml, fit.svg, fit.png", dir.display());
         }

@@ -1,132 +1,36 @@
 //! `aerostab identify`: configuration values estimated from a flight record
 //! by bounded Levenberg–Marquardt on the attitude residual.
 
-use aerostab::identification::Settings;
-use aerostab_io::identify::{FreeKey, IdentifyError, Setup, identify as run_identify};
+use aerostab_io::data_commands::{self, Identification, free_keys, read_record};
+use aerostab_io::identify::Setup;
+use aerostab_io::load;
 use aerostab_io::output::write_atomic;
-use aerostab_io::sweep::Bounds;
-use aerostab_io::{KeyPathError, load};
-use serde_json::json;
 
-use crate::validate::{read_record, record_line, stats_json, stats_table, write_comparison};
+use crate::validate::{record_line, stats_table, write_comparison};
 use crate::{Failure, IdentifyArgs, read_source};
 
 pub fn identify(args: &IdentifyArgs) -> Result<(), Failure> {
     let (name, text) = read_source(&args.config)?;
     let record = read_record(&args.record, &args.map)?;
-    let bounds: Vec<Bounds> = args
-        .bounds
-        .iter()
-        .map(|b| Bounds::parse("--bounds", b).map_err(|e| Failure::input(e.to_string())))
-        .collect::<Result<_, _>>()?;
-    let keys: Vec<String> = args
-        .free
-        .iter()
-        .map(|k| k.trim().to_owned())
-        .filter(|k| !k.is_empty())
-        .collect();
-    for Bounds { key, .. } in &bounds {
-        if !keys.contains(key) {
-            return Err(Failure::input(format!(
-                "--bounds {key}: not a --free key (the free keys are {})",
-                keys.join(", ")
-            )));
-        }
-    }
-    let free: Vec<FreeKey> = keys
-        .iter()
-        .map(|k| {
-            let (lo, hi) = bounds
-                .iter()
-                .find(|b| &b.key == k)
-                .map_or((f64::NEG_INFINITY, f64::INFINITY), |b| (b.lo, b.hi));
-            Ok(FreeKey {
-                key: k
-                    .parse()
-                    .map_err(|e: KeyPathError| Failure::input(format!("--free {k}: {e}")))?,
-                lo,
-                hi,
-            })
-        })
-        .collect::<Result<_, Failure>>()?;
+    let free = free_keys(&args.free, &args.bounds)?;
     let loaded = load(&name, &text, &args.config.sets)?;
     let setup = Setup {
         loaded: &loaded,
         text: &text,
         sets: &args.config.sets,
     };
-    let settings = Settings::default();
-    let result = run_identify(&setup, &free, &record.flight, &settings).map_err(|e| match e {
-        IdentifyError::Case(c) => Failure::from(c),
-        other => Failure::input(other.to_string()),
-    })?;
-    let e = &result.estimate;
-    // The initial attitude is estimated with the keys (the first sample is noisy).
-    let names: Vec<String> = result
-        .keys
-        .iter()
-        .map(ToString::to_string)
-        .chain([
-            "initial_yaw_offset_deg".to_owned(),
-            "initial_roll_offset_deg".to_owned(),
-        ])
-        .collect();
-    let warnings: Vec<String> = e
-        .not_identifiable
-        .iter()
-        .map(|&(i, j, r)| {
-            format!(
-                "`{}` and `{}` are not separately identifiable from this record (correlation {r:.4}); \
-                 their standard errors and intervals do not mean much — free one of them only",
-                names[i], names[j]
-            )
-        })
-        .chain(
-            e.at_bound
-                .iter()
-                .enumerate()
-                .filter(|(i, b)| **b && *i < keys.len())
-                .map(|(i, _)| format!("`{}` ended on its bound", names[i])),
-        )
-        .chain((!e.converged).then(|| {
-            format!("Levenberg–Marquardt stopped without converging: {}", e.termination)
-        }))
-        .collect();
-    for w in &warnings {
+    let identification = data_commands::identify(&setup, &free, &record.flight)?;
+    for w in &identification.warnings {
         eprintln!("warning: {w}");
     }
     let record_name = args.record.display().to_string();
-    let estimates: Vec<serde_json::Value> = names
-        .iter()
-        .enumerate()
-        .map(|(i, k)| {
-            json!({
-                "key": k,
-                "start": result.start[i],
-                "estimate": e.values[i],
-                "standard_error": e.standard_errors[i],
-                "interval_95": [e.intervals_95[i].0, e.intervals_95[i].1],
-                "at_bound": e.at_bound[i],
-            })
-        })
-        .collect();
-    let fit = |v: &aerostab::validation::Validation, ssr: f64| json!({"yaw": stats_json(&v.yaw), "roll": stats_json(&v.roll), "ssr_deg2": ssr});
-    let value = json!({
-        "source": name,
-        "record": record_name,
-        "record_summary": record.summary,
-        "estimates": estimates,
-        "correlation": e.correlation,
-        "not_identifiable": e.not_identifiable.iter().map(|&(i, j, r)| json!({"a": names[i], "b": names[j], "correlation": r})).collect::<Vec<_>>(),
-        "residual_sigma_deg": e.residual_variance.sqrt(),
-        "residuals": e.residuals,
-        "evaluations": e.evaluations,
-        "termination": e.termination,
-        "converged": e.converged,
-        "before": fit(&result.before, e.ssr_start),
-        "after": fit(&result.after, e.ssr_end),
-        "warnings": warnings,
-    });
+    let value = identification.summary(&name, &record_name, &record);
+    let Identification {
+        identified: result,
+        names,
+        ..
+    } = &identification;
+    let e = &result.estimate;
     if let Some(dir) = &args.out {
         write_comparison(
             dir,

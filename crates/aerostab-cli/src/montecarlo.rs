@@ -10,7 +10,7 @@ use aerostab_io::montecarlo::{
     McReport, McRunner, RunStatistics, Sensitivity, sampling_name, write_report,
 };
 use aerostab_io::output::write_atomic;
-use aerostab_io::study::{McOptions, StudyError, StudySpec};
+use aerostab_io::study::{McOptions, StudySpec};
 use aerostab_io::sweep::{
     CaseStatus, CsvTable, Plan, Progress, SweepOptions, SweepSummary, read_study, run_sweep,
 };
@@ -22,15 +22,6 @@ use crate::{Failure, MonteCarloArgs, SensitivityArgs, StudyArgs, read_source};
 
 /// The most design points drawn in one figure.
 const FIGURE_POINTS: usize = 8;
-
-impl From<StudyError> for Failure {
-    fn from(e: StudyError) -> Self {
-        match e {
-            StudyError::Input(m) => Failure::input(m),
-            StudyError::Run(m) => Failure::run(m),
-        }
-    }
-}
 
 /// The Monte Carlo options of the shared study flags, `runs` per point.
 fn mc_options(g: &StudyArgs, runs: usize, dists: &[String]) -> McOptions {

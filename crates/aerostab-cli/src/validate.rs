@@ -2,24 +2,17 @@
 
 use std::path::Path;
 
-use aerostab::Model;
-use aerostab::validation::{ChannelStats, MeasuredFlight, Validation, validate as run_validation};
+use aerostab::validation::{MeasuredFlight, Validation};
+use aerostab_io::data_commands::{
+    self, COMPARISON_COLUMNS, comparison_columns, validation_summary,
+};
 use aerostab_io::load;
 use aerostab_io::output::write_atomic;
-use aerostab_io::record::{ColumnMap, ConventionSource, Record, WindConvention, read};
-use serde_json::json;
+use aerostab_io::record::{ConventionSource, Record, WindConvention};
 
 use crate::plot::write_figure;
 use crate::plot::{ValidationFigure, validation_svg};
 use crate::{Failure, ValidateArgs, read_source};
-
-/// Reads and maps a flight record.
-pub(crate) fn read_record(path: &Path, map: &[String]) -> Result<Record, Failure> {
-    let map = ColumnMap::parse(map).map_err(|e| Failure::input(e.to_string()))?;
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure::input(format!("cannot read {}: {e}", path.display())))?;
-    read(&path.display().to_string(), &text, &map).map_err(|e| Failure::input(e.to_string()))
-}
 
 /// The record's summary: its rows and gaps, then how it gives the wind direction.
 pub(crate) fn record_line(r: &Record) -> String {
@@ -86,60 +79,37 @@ pub(crate) fn write_comparison(
 ) -> Result<(), Failure> {
     std::fs::create_dir_all(dir)
         .map_err(|e| Failure::run(format!("cannot create {}: {e}", dir.display())))?;
-    let t: Vec<f64> = flight.times_s.iter().map(|t| t + flight.t0_s).collect();
-    let deg = |v: &[f64]| v.iter().map(|x| x.to_degrees()).collect::<Vec<_>>();
-    let (my, mr) = (deg(&flight.yaw_rad), deg(&flight.roll_rad));
-    let mut csv = String::from(
-        "time_s,measured_yaw_deg,simulated_yaw_deg,yaw_deviation_deg,measured_roll_deg,simulated_roll_deg,roll_deviation_deg\n",
-    );
-    for i in 0..t.len() {
-        csv.push_str(&format!(
-            "{},{},{},{},{},{},{}\n",
-            t[i],
-            my[i],
-            v.yaw_deg[i],
-            v.yaw_deg[i] - my[i],
-            mr[i],
-            v.roll_deg[i],
-            v.roll_deg[i] - mr[i]
-        ));
+    let columns = comparison_columns(flight, v);
+    let mut csv = COMPARISON_COLUMNS.join(",");
+    csv.push('\n');
+    for i in 0..columns[0].len() {
+        let row: Vec<String> = columns.iter().map(|c| c[i].to_string()).collect();
+        csv.push_str(&row.join(","));
+        csv.push('\n');
     }
     write_atomic(&dir.join(format!("{stem}.csv")), csv.as_bytes())
         .map_err(|e| Failure::run(format!("cannot write {stem}.csv: {e}")))?;
+    let [t, my, sy, _, mr, sr, _] = &columns;
     let svg = validation_svg(&ValidationFigure {
         title,
-        t_s: &t,
-        measured_yaw_deg: &my,
-        simulated_yaw_deg: &v.yaw_deg,
-        measured_roll_deg: &mr,
-        simulated_roll_deg: &v.roll_deg,
+        t_s: t,
+        measured_yaw_deg: my,
+        simulated_yaw_deg: sy,
+        measured_roll_deg: mr,
+        simulated_roll_deg: sr,
     })
     .map_err(|e| Failure::run(e.to_string()))?;
     write_figure(dir, stem, &svg)
 }
 
-pub(crate) fn stats_json(c: &ChannelStats) -> serde_json::Value {
-    serde_json::to_value(c).unwrap_or_default()
-}
-
 pub fn validate(args: &ValidateArgs) -> Result<(), Failure> {
     let (name, text) = read_source(&args.config)?;
-    let record = read_record(&args.record, &args.map)?;
+    let record = data_commands::read_record(&args.record, &args.map)?;
     let config =
         load(&name, &text, &args.config.sets).map_err(|e| Failure::input(e.to_string()))?;
-    let (aerostat, run) = config.inputs().map_err(|e| Failure::input(e.to_string()))?;
-    let model =
-        Model::new(&aerostat, run.pitch_rad).map_err(|e| Failure::input(format!("{name}: {e}")))?;
-    let v = run_validation(&model, &run, &record.flight)
-        .map_err(|e| Failure::run(format!("{name}: {e}")))?;
+    let v = data_commands::validate(&config, &record)?;
     let record_name = args.record.display().to_string();
-    let value = json!({
-        "source": name,
-        "record": record_name,
-        "record_summary": record.summary,
-        "yaw": stats_json(&v.yaw),
-        "roll": stats_json(&v.roll),
-    });
+    let value = validation_summary(&name, &record_name, &record, &v);
     if let Some(dir) = &args.out {
         write_comparison(
             dir,

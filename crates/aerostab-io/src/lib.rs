@@ -9,6 +9,7 @@ pub mod case;
 pub mod cfd;
 pub mod coefficient_toml;
 pub mod convert;
+pub mod data_commands;
 pub mod distribution;
 pub mod identify;
 pub mod keys;

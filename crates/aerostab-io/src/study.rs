@@ -4,6 +4,7 @@
 //! all run a study through it, so a study has one fingerprint, one set of
 //! checks and one file layout whichever of them runs it.
 //!
+//! Errors are [`CommandError`]s, input or run, as the data commands'.
 //! [`StudySpec::prepare`] checks the spec and builds a [`Study`]: the plan,
 //! the case runner and the fingerprint. A study runs in one process
 //! ([`Study::run`], the sweep engine in an output folder) or in batches
@@ -19,6 +20,7 @@ use aerostab::statistics::{Bootstrap, Design, Distribution};
 use serde::{Deserialize, Serialize};
 
 use crate::case::{CaseSetup, columns, fingerprint_of, key_paths};
+use crate::data_commands::CommandError;
 use crate::distribution::parse_distribution;
 use crate::keys::KeyPath;
 use crate::montecarlo::{
@@ -29,16 +31,6 @@ use crate::sweep::{
     CaseFailure, CaseRunner, Combine, CsvTable, Plan, Progress, Row, SweepError, SweepOptions,
     SweepSummary, run_range, run_sweep,
 };
-
-/// Why a study cannot run: its input (a message naming the option, as the
-/// CLI prints it) or the run itself (files, threads).
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum StudyError {
-    #[error("{0}")]
-    Input(String),
-    #[error("{0}")]
-    Run(String),
-}
 
 /// A study: the configuration every case starts from, what varies, and the
 /// Monte Carlo options when it is one.
@@ -105,14 +97,14 @@ impl Default for McOptions {
 ///
 /// # Errors
 /// No `=`, or a specification that is not a distribution.
-pub fn uncertain(arg: &str) -> Result<Uncertain, StudyError> {
+pub fn uncertain(arg: &str) -> Result<Uncertain, CommandError> {
     let (key, spec) = arg.split_once('=').ok_or_else(|| {
-        StudyError::Input(format!(
+        CommandError::Input(format!(
             "--dist `{arg}`: expected KEY=SPEC, e.g. payload.mass_kg=normal(528,20)"
         ))
     })?;
     let distribution: Distribution = parse_distribution(spec.trim())
-        .map_err(|e| StudyError::Input(format!("--dist {}: {e}", key.trim())))?;
+        .map_err(|e| CommandError::Input(format!("--dist {}: {e}", key.trim())))?;
     Ok(Uncertain {
         key: key.trim().to_owned(),
         distribution,
@@ -124,14 +116,14 @@ pub fn uncertain(arg: &str) -> Result<Uncertain, StudyError> {
 ///
 /// # Errors
 /// An axis that does not parse, or axes that make no study.
-pub fn design(vary: &[String], zip: bool) -> Result<Option<Plan>, StudyError> {
+pub fn design(vary: &[String], zip: bool) -> Result<Option<Plan>, CommandError> {
     if vary.is_empty() {
         return Ok(None);
     }
     let combine = if zip { Combine::Zip } else { Combine::Grid };
     Plan::from_args(vary, combine)
         .map(Some)
-        .map_err(|e| StudyError::Input(e.to_string()))
+        .map_err(|e| CommandError::Input(e.to_string()))
 }
 
 /// The Monte Carlo options checked against the configuration of `setup`.
@@ -153,8 +145,8 @@ impl McOptions {
     /// # Errors
     /// A level outside (0, 1), no resamples, an unknown sampling, a bad
     /// `--dist`, a window that starts after the run, a limit ≤ 0.
-    pub fn check(&self, setup: &CaseSetup) -> Result<CheckedMc, StudyError> {
-        let input = |s: String| StudyError::Input(s);
+    pub fn check(&self, setup: &CaseSetup) -> Result<CheckedMc, CommandError> {
+        let input = |s: String| CommandError::Input(s);
         if !(self.level > 0.0 && self.level < 1.0) {
             return Err(input(format!(
                 "--level {}: a confidence level lies strictly between 0 and 1 (0.95 for 95 %)",
@@ -311,20 +303,20 @@ impl StudySpec {
     /// Checks the spec and builds its plan and runner.
     ///
     /// # Errors
-    /// [`StudyError::Input`] for anything the spec gets wrong, with the
+    /// [`CommandError::Input`] for anything the spec gets wrong, with the
     /// message the CLI prints for the same flags.
-    pub fn prepare(&self) -> Result<Study, StudyError> {
-        let input = |e: &dyn std::fmt::Display| StudyError::Input(e.to_string());
+    pub fn prepare(&self) -> Result<Study, CommandError> {
+        let input = |e: &dyn std::fmt::Display| CommandError::Input(e.to_string());
         let setup = CaseSetup::new(&self.name, &self.text, &self.sets).map_err(|e| input(&e))?;
         // Fail early, with the located message, on a configuration no case could run.
         setup.loaded().inputs().map_err(|e| input(&e))?;
         let design = design(&self.vary, self.zip)?;
         let Some(options) = &self.montecarlo else {
             let plan = design.ok_or_else(|| {
-                StudyError::Input("a sweep needs at least one --vary KEY=SPEC axis".to_owned())
+                CommandError::Input("a sweep needs at least one --vary KEY=SPEC axis".to_owned())
             })?;
             let keys =
-                key_paths(&plan.keys()).map_err(|e| StudyError::Input(format!("--vary: {e}")))?;
+                key_paths(&plan.keys()).map_err(|e| CommandError::Input(format!("--vary: {e}")))?;
             if !plan.is_empty() {
                 setup
                     .check_keys(&keys, &plan.values(0))
@@ -374,8 +366,8 @@ impl StudySpec {
     }
 }
 
-fn run_error(e: SweepError) -> StudyError {
-    StudyError::Run(e.to_string())
+fn run_error(e: SweepError) -> CommandError {
+    CommandError::Run(e.to_string())
 }
 
 impl Study {
@@ -397,9 +389,9 @@ impl Study {
         resume: bool,
         cancel: Option<&AtomicBool>,
         progress: &(dyn Fn(Progress) + Sync),
-    ) -> Result<SweepSummary, StudyError> {
+    ) -> Result<SweepSummary, CommandError> {
         std::fs::create_dir_all(out_dir)
-            .map_err(|e| StudyError::Run(format!("cannot create {}: {e}", out_dir.display())))?;
+            .map_err(|e| CommandError::Run(format!("cannot create {}: {e}", out_dir.display())))?;
         let options = SweepOptions {
             out_dir,
             threads,
@@ -420,7 +412,7 @@ impl Study {
         range: Range<usize>,
         threads: Option<usize>,
         cancel: Option<&AtomicBool>,
-    ) -> Result<Option<Vec<Row>>, StudyError> {
+    ) -> Result<Option<Vec<Row>>, CommandError> {
         run_range(&self.plan, &self.runner, range, threads, cancel).map_err(run_error)
     }
 
@@ -429,7 +421,7 @@ impl Study {
     ///
     /// # Errors
     /// The table is not this study's.
-    pub fn summarise(&self, table: &CsvTable) -> Result<Option<McReport>, StudyError> {
+    pub fn summarise(&self, table: &CsvTable) -> Result<Option<McReport>, CommandError> {
         let Some(mc) = &self.montecarlo else {
             return Ok(None);
         };

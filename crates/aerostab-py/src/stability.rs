@@ -52,7 +52,7 @@ pub fn stability<'py>(
         None
     };
     let hz = frequencies_hz();
-    let (omegas, for_work) = (hz.clone(), spec.clone());
+    let (omegas, for_work) = (hz.clone(), spec);
     let result = abandonable(py, move || {
         let an = analyse(&model, &wind).map_err(|e| format!("{name}: {e}"))?;
         let Some(spec) = &for_work else {

@@ -6,11 +6,10 @@
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
+use aerostab_io::data_commands::CommandError;
 use aerostab_io::montecarlo::{McReport, write_report};
 use aerostab_io::output::write_atomic;
-use aerostab_io::study::{
-    Study, StudyError, StudySpec, read_rows_parquet, rows_parquet, write_study,
-};
+use aerostab_io::study::{Study, StudySpec, read_rows_parquet, rows_parquet, write_study};
 use aerostab_io::sweep::{CSV_FILE, CaseStatus, PARQUET_FILE, Row, SweepSummary, read_study};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -18,14 +17,8 @@ use pyo3::types::{PyBytes, PyDict};
 use pythonize::pythonize;
 use serde_json::Value;
 
+use crate::data::command_error;
 use crate::{config_error, detached, run_error};
-
-fn study_error(e: StudyError) -> PyErr {
-    match e {
-        StudyError::Input(m) => config_error(m),
-        StudyError::Run(m) => run_error(m),
-    }
-}
 
 /// The study last prepared in this process, by its spec's JSON: the batches
 /// of one study on one worker reuse its plan and its built aerostats.
@@ -40,7 +33,7 @@ fn prepare(spec_json: &str) -> PyResult<Arc<Study>> {
     }
     let spec: StudySpec =
         serde_json::from_str(spec_json).map_err(|e| config_error(format!("not a study: {e}")))?;
-    let study = Arc::new(spec.prepare().map_err(study_error)?);
+    let study = Arc::new(spec.prepare().map_err(command_error)?);
     *last = Some((spec_json.to_owned(), study.clone()));
     Ok(study)
 }
@@ -73,14 +66,14 @@ fn outcome<'py>(
 }
 
 /// A finished study's Monte Carlo summary, written next to its rows.
-fn report(study: &Study, dir: &Path) -> Result<Option<McReport>, StudyError> {
+fn report(study: &Study, dir: &Path) -> Result<Option<McReport>, CommandError> {
     if study.montecarlo.is_none() {
         return Ok(None);
     }
-    let table = read_study(dir).map_err(|e| StudyError::Run(e.to_string()))?;
+    let table = read_study(dir).map_err(|e| CommandError::Run(e.to_string()))?;
     let report = study.summarise(&table)?;
     if let Some(r) = &report {
-        write_report(r, dir).map_err(|e| StudyError::Run(e.to_string()))?;
+        write_report(r, dir).map_err(|e| CommandError::Run(e.to_string()))?;
     }
     Ok(report)
 }
@@ -105,9 +98,9 @@ pub fn run_study<'py>(
         } else {
             report(&study, &out_dir)?
         };
-        Ok::<_, StudyError>((summary, report))
+        Ok::<_, CommandError>((summary, report))
     })?
-    .map_err(study_error)?;
+    .map_err(command_error)?;
     outcome(py, &summary, report.as_ref())
 }
 
@@ -130,9 +123,9 @@ pub fn run_batch<'py>(
         // A cancelled batch is reported by the interrupt `detached` returns.
         let rows = rows.unwrap_or_default();
         rows_parquet(&study.plan.keys(), &study.columns(), &rows)
-            .map_err(|e| StudyError::Run(e.to_string()))
+            .map_err(|e| CommandError::Run(e.to_string()))
     })?
-    .map_err(study_error)?;
+    .map_err(command_error)?;
     match path {
         Some(path) => {
             write_atomic(&path, &bytes)
@@ -174,12 +167,12 @@ pub fn finish_study<'py>(
         let mut rows: Vec<Row> = Vec::with_capacity(study.plan.len());
         for (name, bytes) in sources {
             let table = read_rows_parquet(bytes, n_inputs, &name)
-                .map_err(|e| StudyError::Run(e.to_string()))?;
+                .map_err(|e| CommandError::Run(e.to_string()))?;
             rows.extend(table.rows);
         }
         let columns = study.columns();
         write_study(&out_dir, &study.plan, &columns, &study.fingerprint, &rows)
-            .map_err(|e| StudyError::Run(e.to_string()))?;
+            .map_err(|e| CommandError::Run(e.to_string()))?;
         let failed = rows
             .iter()
             .filter(|r| r.status == CaseStatus::Failed)
@@ -193,8 +186,8 @@ pub fn finish_study<'py>(
             csv_path: out_dir.join(CSV_FILE),
             parquet_path: out_dir.join(PARQUET_FILE),
         };
-        Ok::<_, StudyError>((summary, report(&study, &out_dir)?))
+        Ok::<_, CommandError>((summary, report(&study, &out_dir)?))
     })?
-    .map_err(study_error)?;
+    .map_err(command_error)?;
     outcome(py, &summary, report.as_ref())
 }

@@ -246,14 +246,14 @@ def test_ctrl_c_stops_a_study_and_resume_finishes_it(tmp_path):
 
 
 def test_ctrl_c_interrupts_one_long_run():
-    # One integration of 4 × 10⁵ s in turbulence sampled every 0.5 s (about
-    # 13 s: 1.3 s per 4 × 10⁴ s here) cannot stop part-way; the call returns
-    # KeyboardInterrupt at once and leaves it to finish alone.
+    # One integration of 5 × 10⁴ s in turbulence sampled every 0.5 s (1.6 s
+    # here, near the integrator's 2^20-step limit) cannot stop part-way; the
+    # call returns KeyboardInterrupt at once and leaves it to finish alone.
     script = textwrap.dedent(
         """
         import sys, time, aerostab
         config = aerostab.preset().with_values(
-            {"run.duration_s": 4e5, "run.output_interval_s": 100.0,
+            {"run.duration_s": 5e4, "run.output_interval_s": 100.0,
              "wind.turbulence.intensity": 0.1, "wind.turbulence.step_s": 0.5})
         print("ready", flush=True)
         start = time.monotonic()
@@ -267,7 +267,7 @@ def test_ctrl_c_interrupts_one_long_run():
     )
     proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
     assert proc.stdout.readline().strip() == "ready"
-    time.sleep(1.0)
+    time.sleep(0.3)
     proc.send_signal(signal.SIGINT)
     line = proc.stdout.readline().split()
     assert proc.wait(timeout=60) == 3, line

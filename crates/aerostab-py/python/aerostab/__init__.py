@@ -22,6 +22,7 @@ GIL released; Ctrl-C interrupts a long call.
 
 from ._core import Config, __version__
 from ._errors import AerostabError, ConfigError, RunError
+from ._data import fit, identify, validate
 from ._api import (
     MonteCarloResult,
     SimulationResult,
@@ -43,10 +44,13 @@ __all__ = [
     "SimulationResult",
     "StudyResult",
     "__version__",
+    "fit",
+    "identify",
     "montecarlo",
     "preset",
     "presets",
     "simulate",
     "stability",
     "sweep",
+    "validate",
 ]

@@ -84,3 +84,36 @@ def finish_study(
     spec: str, out_dir: str | os.PathLike[str], parts: Sequence[bytes | str | os.PathLike[str]]
 ) -> dict[str, Any]:
     """Writes the rows of every batch as the finished study in `out_dir`."""
+
+def fit(
+    data: str | None = None,
+    x: str | None = None,
+    y: str | None = None,
+    order: str = "3",
+    odd: bool = False,
+    through_origin: bool = False,
+    weights: str | None = None,
+    unit: str = "deg",
+    key: str = "aero.yaw_moment",
+    moment: bool = False,
+    dynamic_pressure_pa: float | None = None,
+    volume_m3: float | None = None,
+    openfoam: str | None = None,
+    map: str | None = None,
+    pattern: str | None = None,
+    column: str | None = None,
+    last: int | None = None,
+) -> dict[str, Any]:
+    """``aerostab fit``: a coefficient polynomial from CSV or OpenFOAM data."""
+
+def validate(config: Config, record: str | os.PathLike[str], map: list[str] = ...) -> dict[str, Any]:
+    """``aerostab validate``: the model against a flight record."""
+
+def identify(
+    config: Config,
+    record: str | os.PathLike[str],
+    free: list[str],
+    bounds: list[str] = ...,
+    map: list[str] = ...,
+) -> dict[str, Any]:
+    """``aerostab identify``: free keys estimated from a flight record."""
