@@ -437,4 +437,4 @@ impl Study {
     }
 }
 
-pub use crate::sweep::{read_rows_parquet, rows_parquet, write_study};
+pub use crate::sweep::{StudyWriter, read_rows_parquet, rows_parquet, write_study};

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use aerostab::Model;
+use aerostab::{Aerostat, Model, RunSpec};
 use aerostab_io::preset as presets;
 use aerostab_io::{KeyPath, LoadedConfig, load, with_values};
 use pyo3::exceptions::PyTypeError;
@@ -22,20 +22,35 @@ pub struct Config {
     pub name: String,
     pub text: String,
     pub sets: Vec<String>,
+    /// The text parsed with the overrides, and the aerostat and run it
+    /// gives: made once, so a run does not parse the text again.
+    parsed: LoadedConfig,
+    inputs: (Aerostat, RunSpec),
 }
 
 impl Config {
-    /// The configuration parsed and checked, overrides applied.
-    pub fn loaded(&self) -> PyResult<LoadedConfig> {
-        load(&self.name, &self.text, &self.sets).map_err(|e| config_error(e.to_string()))
+    /// Parses and checks the configuration as a run would: syntax, keys,
+    /// types and values.
+    pub fn new(name: String, text: String, sets: Vec<String>) -> PyResult<Config> {
+        let parsed = load(&name, &text, &sets).map_err(|e| config_error(e.to_string()))?;
+        let inputs = parsed.inputs().map_err(|e| config_error(e.to_string()))?;
+        Ok(Config {
+            name,
+            text,
+            sets,
+            parsed,
+            inputs,
+        })
     }
 
-    /// Checked as a run would check it: syntax, keys, types and values.
-    fn checked(self) -> PyResult<Config> {
-        self.loaded()?
-            .inputs()
-            .map_err(|e| config_error(e.to_string()))?;
-        Ok(self)
+    /// The configuration parsed, overrides applied.
+    pub fn loaded(&self) -> PyResult<LoadedConfig> {
+        Ok(self.parsed.clone())
+    }
+
+    /// The aerostat and the run of the configuration.
+    pub fn inputs(&self) -> (Aerostat, RunSpec) {
+        self.inputs.clone()
     }
 }
 
@@ -106,21 +121,17 @@ impl Config {
     #[staticmethod]
     #[pyo3(signature = (text, name = "the configuration".to_owned()))]
     fn from_text(text: String, name: String) -> PyResult<Config> {
-        Config {
-            name,
-            text,
-            sets: Vec::new(),
-        }
-        .checked()
+        Config::new(name, text, Vec::new())
     }
 
-    /// A configuration from a TOML file (a path) or from TOML text (a
-    /// string with a line break, `=` or `[` in it).
+    /// A configuration from a TOML file (a path, or a string naming a
+    /// file that exists) or from TOML text (any other string with a line
+    /// break, `=` or `[` in it).
     #[staticmethod]
     fn from_toml(source: &Bound<'_, PyAny>) -> PyResult<Config> {
         if let Ok(s) = source.cast::<PyString>() {
             let s = s.to_str()?;
-            if s.contains(['\n', '=', '[']) {
+            if s.contains(['\n', '=', '[']) && !std::path::Path::new(s).is_file() {
                 return Config::from_text(s.to_owned(), "the configuration".to_owned());
             }
         }
@@ -137,12 +148,7 @@ impl Config {
     fn with_values(&self, values: &Bound<'_, PyDict>) -> PyResult<Config> {
         let mut sets = self.sets.clone();
         sets.extend(assignments(values)?);
-        Config {
-            name: self.name.clone(),
-            text: self.text.clone(),
-            sets,
-        }
-        .checked()
+        Config::new(self.name.clone(), self.text.clone(), sets)
     }
 
     /// The TOML text with every override written into it.
@@ -155,7 +161,7 @@ impl Config {
         let key: KeyPath = key
             .parse()
             .map_err(|e: aerostab_io::KeyPathError| config_error(format!("{key}: {e}")))?;
-        self.loaded()?
+        self.parsed
             .number("get", &key)
             .map_err(|e| config_error(e.to_string()))
     }
@@ -242,8 +248,8 @@ impl Config {
     }
 
     #[staticmethod]
-    fn _rebuild(text: String, name: String, sets: Vec<String>) -> Config {
-        Config { name, text, sets }
+    fn _rebuild(text: String, name: String, sets: Vec<String>) -> PyResult<Config> {
+        Config::new(name, text, sets)
     }
 }
 
@@ -257,12 +263,7 @@ pub fn preset(name: &str) -> PyResult<Config> {
             presets::NAMES.join(", ")
         ))
     })?;
-    Config {
-        name: format!("preset {name}"),
-        text: text.into_owned(),
-        sets: Vec::new(),
-    }
-    .checked()
+    Config::new(format!("preset {name}"), text.into_owned(), Vec::new())
 }
 
 /// The names of the built-in presets.

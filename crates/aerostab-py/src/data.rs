@@ -170,12 +170,11 @@ pub fn identify<'py>(
     let out = summary_dict(py, &summary)?;
     let id = identification.identified;
     out.set_item("series", series(py, &flight.flight, &id.after)?)?;
-    let updated = Config {
-        name: format!("{} identified against {record_name}", loaded.name()),
-        text: id.updated_config,
-        sets: Vec::new(),
-    };
-    updated.loaded()?;
+    let updated = Config::new(
+        format!("{} identified against {record_name}", loaded.name()),
+        id.updated_config,
+        Vec::new(),
+    )?;
     out.set_item("config", updated)?;
     Ok(out)
 }

@@ -34,13 +34,7 @@ pub fn model_error(config: &LoadedConfig, e: &ModelError) -> PyErr {
 /// What `wind=` may be: None (the configuration's wind), a speed in m/s (a
 /// steady wind from the configured heading), or a record as a mapping of
 /// `t_s`, `speed_m_s` and `heading_deg` sequences.
-fn wind_argument(
-    config: &mut LoadedConfig,
-    wind: Option<&Bound<'_, PyAny>>,
-) -> PyResult<Option<Wind>> {
-    let Some(w) = wind.filter(|w| !w.is_none()) else {
-        return Ok(None);
-    };
+fn wind_argument(config: &mut LoadedConfig, w: &Bound<'_, PyAny>) -> PyResult<Option<Wind>> {
     if w.is_instance_of::<PyFloat>() || w.is_instance_of::<PyInt>() {
         let speed: f64 = w.extract()?;
         let key = "run.wind_speed_m_s"
@@ -86,12 +80,18 @@ pub fn simulate<'py>(
     config: &Config,
     wind: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let mut loaded = config.loaded()?;
-    let record = wind_argument(&mut loaded, wind)?;
-    let (aerostat, mut run) = loaded.inputs().map_err(|e| config_error(e.to_string()))?;
-    if let Some(w) = record {
-        run.wind = w;
-    }
+    let (loaded, (aerostat, run)) = match wind {
+        Some(w) if !w.is_none() => {
+            let mut loaded = config.loaded()?;
+            let record = wind_argument(&mut loaded, w)?;
+            let (aerostat, mut run) = loaded.inputs().map_err(|e| config_error(e.to_string()))?;
+            if let Some(w) = record {
+                run.wind = w;
+            }
+            (loaded, (aerostat, run))
+        }
+        _ => (config.loaded()?, config.inputs()),
+    };
     let model = Model::new(&aerostat, run.pitch_rad).map_err(|e| model_error(&loaded, &e))?;
     let sim = abandonable(py, move || simulate_model(&model, &run))?.map_err(|e| match e {
         SimulationError::Invalid(v) => located(&loaded, &v.key, v.value, v.allowed),

@@ -9,8 +9,8 @@ use std::sync::{Arc, Mutex};
 use aerostab_io::data_commands::CommandError;
 use aerostab_io::montecarlo::{McReport, write_report};
 use aerostab_io::output::write_atomic;
-use aerostab_io::study::{Study, StudySpec, read_rows_parquet, rows_parquet, write_study};
-use aerostab_io::sweep::{CSV_FILE, CaseStatus, PARQUET_FILE, Row, SweepSummary, read_study};
+use aerostab_io::study::{Study, StudySpec, StudyWriter, read_rows_parquet, rows_parquet};
+use aerostab_io::sweep::{CSV_FILE, CaseStatus, PARQUET_FILE, SweepSummary, read_study};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
@@ -148,14 +148,16 @@ pub fn finish_study<'py>(
     parts: Vec<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let study = prepare(spec)?;
-    let mut sources: Vec<(String, Vec<u8>)> = Vec::with_capacity(parts.len());
+    enum Part {
+        Bytes(Py<PyBytes>),
+        File(PathBuf),
+    }
+    let mut sources: Vec<(String, Part)> = Vec::with_capacity(parts.len());
     for (i, part) in parts.iter().enumerate() {
         if let Ok(b) = part.cast::<PyBytes>() {
-            sources.push((format!("batch {i}"), b.as_bytes().to_vec()));
+            sources.push((format!("batch {i}"), Part::Bytes(b.clone().unbind())));
         } else if let Ok(p) = part.extract::<PathBuf>() {
-            let bytes = std::fs::read(&p)
-                .map_err(|e| run_error(format!("cannot read {}: {e}", p.display())))?;
-            sources.push((p.display().to_string(), bytes));
+            sources.push((p.display().to_string(), Part::File(p)));
         } else {
             return Err(PyTypeError::new_err(
                 "a batch is the bytes run_batch returned, or the path it wrote",
@@ -164,22 +166,28 @@ pub fn finish_study<'py>(
     }
     let n_inputs = study.plan.keys().len();
     let (summary, report) = detached(py, |_| {
-        let mut rows: Vec<Row> = Vec::with_capacity(study.plan.len());
-        for (name, bytes) in sources {
-            let table = read_rows_parquet(bytes, n_inputs, &name)
-                .map_err(|e| CommandError::Run(e.to_string()))?;
-            rows.extend(table.rows);
-        }
+        let run = |e: &dyn std::fmt::Display| CommandError::Run(e.to_string());
         let columns = study.columns();
-        write_study(&out_dir, &study.plan, &columns, &study.fingerprint, &rows)
-            .map_err(|e| CommandError::Run(e.to_string()))?;
-        let failed = rows
-            .iter()
-            .filter(|r| r.status == CaseStatus::Failed)
-            .count();
+        let mut writer = StudyWriter::new(&out_dir, &study.plan, &columns, &study.fingerprint)
+            .map_err(|e| run(&e))?;
+        let mut failed = 0;
+        // One part in memory at a time, besides the caller's bytes.
+        for (name, part) in sources {
+            let bytes = match part {
+                Part::Bytes(b) => Python::attach(|py| b.bind(py).as_bytes().to_vec()),
+                Part::File(p) => std::fs::read(&p)
+                    .map_err(|e| run(&format!("cannot read {}: {e}", p.display())))?,
+            };
+            let table = read_rows_parquet(bytes, n_inputs, &name).map_err(|e| run(&e))?;
+            for row in &table.rows {
+                writer.push(row).map_err(|e| run(&e))?;
+                failed += usize::from(row.status == CaseStatus::Failed);
+            }
+        }
+        writer.finish().map_err(|e| run(&e))?;
         let summary = SweepSummary {
-            total: rows.len(),
-            ran: rows.len(),
+            total: study.plan.len(),
+            ran: study.plan.len(),
             skipped: 0,
             failed,
             interrupted: false,

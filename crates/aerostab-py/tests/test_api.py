@@ -290,3 +290,25 @@ def test_resume_gives_the_bytes_of_one_run(paper, tmp_path):
     assert table.num_rows == 600
     with pytest.raises(aerostab.RunError, match="already holds a finished study"):
         aerostab.sweep(paper, vary, out=part)
+
+
+def test_a_study_can_stay_on_disk(paper, tmp_path):
+    # table=False returns the counts and paths, not the rows.
+    vary = {"payload.mass_kg": [500.0, -1.0, 600.0]}
+    result = aerostab.sweep(paper, vary, out=tmp_path / "s", table=False)
+    assert (result.cases, result.ran, result.failed) == (3, 3, 1)
+    assert pq.read_table(result.parquet).num_rows == 3
+    with pytest.raises(ValueError, match="give out="):
+        aerostab.sweep(paper, vary, table=False)
+    # Without out, the paths of the removed temporary folder are not given.
+    mc = aerostab.montecarlo(paper.with_values({"run.duration_s": 5.0}), runs=3,
+                             dist={"run.phi0_deg": "normal(0,1)"}, bootstrap=10)
+    assert mc.study.csv is None and mc.study.parquet is None
+
+
+def test_a_path_with_brackets_is_a_file(tmp_path):
+    folder = tmp_path / "case[1]=a"
+    folder.mkdir()
+    path = folder / "minimal.toml"
+    path.write_text((ROOT / "examples" / "minimal.toml").read_text())
+    assert aerostab.Config.from_toml(str(path)).name == str(path)

@@ -121,8 +121,8 @@ fn read_batch(batch: &RecordBatch, n_inputs: usize, rows: &mut Vec<Row>) -> Resu
 
 /// Writes `rows` (every case of `plan`, in case order) as the finished study
 /// in `dir`: `study.json`, `cases.csv` and `cases.parquet`, the same bytes as
-/// [`run_sweep`](super::run_sweep) writes for the same study. The files are
-/// written as `.partial` and renamed, so no reader sees half a study.
+/// [`run_sweep`](super::run_sweep) writes for the same study. See
+/// [`StudyWriter`], which takes the rows a batch at a time.
 ///
 /// # Errors
 /// The rows are not the plan's cases 0..n, the folder holds another study,
@@ -134,50 +134,107 @@ pub fn write_study(
     fingerprint: &str,
     rows: &[Row],
 ) -> Result<(), SweepError> {
-    let keys = plan.keys();
-    if rows.len() != plan.len() {
-        return Err(SweepError::Plan(format!(
-            "{} rows for a study of {} cases",
-            rows.len(),
-            plan.len()
-        )));
-    }
-    if let Some((i, row)) = rows
-        .iter()
-        .enumerate()
-        .find(|(i, r)| r.case != *i as u64 || r.inputs != plan.values(*i))
-    {
-        return Err(SweepError::Plan(format!(
-            "row {i} is case {} with inputs {:?}, not case {i} of the study",
-            row.case, row.inputs
-        )));
-    }
-    let p = Paths::new(dir);
-    fs::create_dir_all(&p.dir).map_err(io_err("creating", &p.dir))?;
-    let manifest = Manifest::new(plan, columns, fingerprint);
-    if p.manifest.exists() {
-        let differences = read_manifest(&p.dir)?.differences(&manifest);
-        if !differences.is_empty() {
-            return Err(SweepError::Mismatch {
-                dir: p.dir,
-                differences,
-            });
-        }
-    }
-    manifest.write(&p.dir)?;
-    let file = File::create(&p.csv_partial).map_err(io_err("creating", &p.csv_partial))?;
-    let mut csv = CsvSink::new(file, &p.csv_partial);
-    csv.write_header(&header(&keys, columns))?;
-    let file = File::create(&p.parquet_partial).map_err(io_err("creating", &p.parquet_partial))?;
-    let mut pq = ParquetSink::new(file, &p.parquet_partial, &keys, columns)?;
+    let mut w = StudyWriter::new(dir, plan, columns, fingerprint)?;
     for row in rows {
-        let outcome = row.outcome();
-        csv.write_row(row.case as usize, &row.inputs, &outcome, columns.len())?;
-        pq.push(row.case as usize, &row.inputs, &outcome)?;
+        w.push(row)?;
     }
-    pq.finish()?;
-    csv.finish()?;
-    fs::rename(&p.parquet_partial, &p.parquet).map_err(io_err("renaming", &p.parquet_partial))?;
-    fs::rename(&p.csv_partial, &p.csv).map_err(io_err("renaming", &p.csv_partial))?;
-    Ok(())
+    w.finish()
+}
+
+/// Writes a finished study from its rows, pushed in case order: the files
+/// are written as `.partial` and renamed by [`StudyWriter::finish`] once
+/// every case is there, so no reader sees half a study (and a study with a
+/// row missing or out of place is never renamed).
+pub struct StudyWriter<'a> {
+    paths: Paths,
+    plan: &'a Plan,
+    n_values: usize,
+    csv: CsvSink,
+    pq: ParquetSink,
+    next: usize,
+}
+
+impl<'a> StudyWriter<'a> {
+    /// Starts the study in `dir` (created when missing).
+    ///
+    /// # Errors
+    /// The folder holds another study, or a file cannot be created.
+    pub fn new(
+        dir: &Path,
+        plan: &'a Plan,
+        columns: &[String],
+        fingerprint: &str,
+    ) -> Result<StudyWriter<'a>, SweepError> {
+        let keys = plan.keys();
+        let p = Paths::new(dir);
+        fs::create_dir_all(&p.dir).map_err(io_err("creating", &p.dir))?;
+        let manifest = Manifest::new(plan, columns, fingerprint);
+        if p.manifest.exists() {
+            let differences = read_manifest(&p.dir)?.differences(&manifest);
+            if !differences.is_empty() {
+                return Err(SweepError::Mismatch {
+                    dir: p.dir,
+                    differences,
+                });
+            }
+        }
+        manifest.write(&p.dir)?;
+        let file = File::create(&p.csv_partial).map_err(io_err("creating", &p.csv_partial))?;
+        let mut csv = CsvSink::new(file, &p.csv_partial);
+        csv.write_header(&header(&keys, columns))?;
+        let file =
+            File::create(&p.parquet_partial).map_err(io_err("creating", &p.parquet_partial))?;
+        let pq = ParquetSink::new(file, &p.parquet_partial, &keys, columns)?;
+        Ok(StudyWriter {
+            paths: p,
+            plan,
+            n_values: columns.len(),
+            csv,
+            pq,
+            next: 0,
+        })
+    }
+
+    /// Appends the next case's row.
+    ///
+    /// # Errors
+    /// The row is not the next case of the plan, or cannot be written.
+    pub fn push(&mut self, row: &Row) -> Result<(), SweepError> {
+        let i = self.next;
+        if i >= self.plan.len() || row.case != i as u64 || row.inputs != self.plan.values(i) {
+            return Err(SweepError::Plan(format!(
+                "row {i} is case {} with inputs {:?}, not case {i} of the study's {}",
+                row.case,
+                row.inputs,
+                self.plan.len()
+            )));
+        }
+        let outcome = row.outcome();
+        self.csv
+            .write_row(i, &row.inputs, &outcome, self.n_values)?;
+        self.pq.push(i, &row.inputs, &outcome)?;
+        self.next += 1;
+        Ok(())
+    }
+
+    /// Writes the footers and renames the files to their finished names.
+    ///
+    /// # Errors
+    /// A case is missing, or a file cannot be written or renamed.
+    pub fn finish(self) -> Result<(), SweepError> {
+        if self.next != self.plan.len() {
+            return Err(SweepError::Plan(format!(
+                "{} rows for a study of {} cases",
+                self.next,
+                self.plan.len()
+            )));
+        }
+        let p = self.paths;
+        self.pq.finish()?;
+        self.csv.finish()?;
+        fs::rename(&p.parquet_partial, &p.parquet)
+            .map_err(io_err("renaming", &p.parquet_partial))?;
+        fs::rename(&p.csv_partial, &p.csv).map_err(io_err("renaming", &p.csv_partial))?;
+        Ok(())
+    }
 }

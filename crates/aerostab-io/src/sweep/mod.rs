@@ -34,7 +34,7 @@ mod tests;
 
 use std::path::PathBuf;
 
-pub use batch::{read_rows_parquet, rows_parquet, write_study};
+pub use batch::{StudyWriter, read_rows_parquet, rows_parquet, write_study};
 pub use manifest::{MANIFEST_FORMAT, Manifest, ManifestAxis, read_manifest};
 pub use plan::{Combine, Plan};
 pub use run::{Progress, SweepOptions, SweepSummary, run_range, run_sweep, worker_threads};
@@ -91,7 +91,7 @@ pub enum SweepError {
     Columns(String),
     /// The folder holds a study and resume was not asked for.
     #[error(
-        "{} already holds a {state} study; use --resume to continue it, or choose another folder",
+        "{} already holds a {state} study; resume it (--resume, or resume=True from Python), or choose another folder",
         .dir.display()
     )]
     Exists { dir: PathBuf, state: &'static str },

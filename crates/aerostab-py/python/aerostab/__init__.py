@@ -8,7 +8,7 @@ GIL released; Ctrl-C interrupts a long call.
 >>> import aerostab
 >>> config = aerostab.preset("paper").with_values({"payload.mass_kg": 450})
 >>> result = aerostab.simulate(config)
->>> result.metrics["roll_overshoot_deg"]            # doctest: +SKIP
+>>> result.metrics["phi_o_deg"]  # the roll peak, degrees    # doctest: +SKIP
 
 - :func:`preset`, :class:`Config` (``from_toml``, ``with_values``,
   ``to_toml``, ``inspect``, ``get``)

@@ -149,7 +149,7 @@ def simulate(config: Config, wind: Any = None) -> SimulationResult:
     when the integration fails.
 
     >>> r = aerostab.simulate(aerostab.preset())
-    >>> r.metrics["roll_overshoot_deg"]      # doctest: +SKIP
+    >>> r.metrics["phi_o_deg"]  # the roll peak, degrees      # doctest: +SKIP
     """
     out = _core.simulate(config, wind)
     return SimulationResult(
@@ -241,8 +241,9 @@ class StudyResult:
     skipped_resumed: int
     failed: int
     interrupted: bool
-    csv: str
-    parquet: str
+    #: The study's files; None when it ran in a temporary folder (no `out`).
+    csv: str | None
+    parquet: str | None
 
 
 def _read_table(path: str | os.PathLike):
@@ -252,13 +253,17 @@ def _read_table(path: str | os.PathLike):
     return pq.read_table(path, memory_map=False)
 
 
-def _run_local(spec: str, out: str | os.PathLike | None, threads: int | None, resume: bool):
-    """Runs a study in this process; returns (table, outcome dict)."""
+def _run_local(
+    spec: str, out: str | os.PathLike | None, threads: int | None, resume: bool, table: bool
+):
+    """Runs a study in this process; returns (table or None, outcome dict)."""
     if out is None:
         with tempfile.TemporaryDirectory(prefix="aerostab-") as tmp:
             outcome = _core.run_study(spec, tmp, threads, False)
             return _read_table(os.path.join(tmp, PARQUET_FILE)), outcome
     outcome = _core.run_study(spec, os.fspath(out), threads, resume)
+    if not table:
+        return None, outcome
     return _read_table(outcome["parquet"]), outcome
 
 
@@ -269,6 +274,7 @@ def sweep(
     threads: int | None = None,
     out: str | os.PathLike | None = None,
     resume: bool = False,
+    table: bool = True,
 ):
     """Runs one simulation per case over the grid (or, with ``zip=True``,
     the element-wise pairing) of the `vary` axes and returns a pyarrow Table
@@ -285,10 +291,15 @@ def sweep(
     ``cases.parquet``) are written there, byte for byte those of
     ``aerostab sweep``; ``resume=True`` continues a study that was stopped
     (Ctrl-C stops it between cases). Without `out` they go to a temporary
-    folder that is removed.
+    folder that is removed. With `out` and ``table=False`` the rows stay on
+    disk (a study of millions of cases needs about 1 kB of memory per case
+    as a Table) and a :class:`StudyResult` with the counts and paths is
+    returned instead.
     """
-    table, _ = _run_local(_spec(config, vary, zip), out, threads, resume)
-    return table
+    if not table and out is None:
+        raise ValueError("table=False keeps the rows on disk only: give out=")
+    rows, outcome = _run_local(_spec(config, vary, zip), out, threads, resume, table)
+    return rows if table else _study_result(outcome, kept=True)
 
 
 @dataclass(frozen=True)
@@ -321,15 +332,15 @@ class MonteCarloResult:
         return outputs[name]
 
 
-def _study_result(outcome: Mapping[str, Any]) -> StudyResult:
+def _study_result(outcome: Mapping[str, Any], kept: bool) -> StudyResult:
     return StudyResult(
         cases=outcome["cases"],
         ran=outcome["ran"],
         skipped_resumed=outcome["skipped_resumed"],
         failed=outcome["failed"],
         interrupted=outcome["interrupted"],
-        csv=outcome["csv"],
-        parquet=outcome["parquet"],
+        csv=outcome["csv"] if kept else None,
+        parquet=outcome["parquet"] if kept else None,
     )
 
 
@@ -353,8 +364,9 @@ def montecarlo(
     """`runs` runs at each design point (the grid of `vary`, or the
     configuration alone) in the configuration's turbulence and with the
     uncertain parameters `dist` (``{"payload.mass_kg": "normal(528,20)"}``:
-    ``normal(mean,sd)``, ``uniform(low,high)``, ``lognormal(mu,sigma)``,
-    ``triangular(low,mode,high)``, ``truncated(DIST,low,high)``), as the
+    ``normal(mean,sd)``, ``uniform(low,high)``, ``lognormal(mu,sigma)`` (of
+    ln x), ``lognormal_mean_sd(mean,sd)``, ``triangular(low,mode,high)``,
+    ``truncated(DIST,low,high)``), as the
     CLI's ``aerostab montecarlo``.
 
     Run j of every design point meets the same turbulence and parameters
@@ -365,5 +377,7 @@ def montecarlo(
     resamples. The files (and figures' data) go to `out` when given.
     """
     mc = _mc_options(runs, dist, seed, sampling, after, roll_limit, beta_limit, bootstrap, level)
-    table, outcome = _run_local(_spec(config, vary, zip, mc), out, threads, resume)
-    return MonteCarloResult(cases=table, summary=outcome["report"], study=_study_result(outcome))
+    table, outcome = _run_local(_spec(config, vary, zip, mc), out, threads, resume, True)
+    return MonteCarloResult(
+        cases=table, summary=outcome["report"], study=_study_result(outcome, kept=out is not None)
+    )

@@ -238,4 +238,6 @@ def montecarlo(
     table, outcome = _run(
         client, _spec(config, vary, zip, mc), batch_size, threads_per_batch, path, retries
     )
-    return MonteCarloResult(cases=table, summary=outcome["report"], study=_study_result(outcome))
+    return MonteCarloResult(
+        cases=table, summary=outcome["report"], study=_study_result(outcome, kept=path is not None)
+    )

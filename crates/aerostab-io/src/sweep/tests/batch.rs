@@ -92,7 +92,7 @@ fn wrong_rows_or_ranges_are_refused() {
     let rows = run_range(&p, &runner, 0..12, None, None).unwrap().unwrap();
     let columns = vec!["f".to_owned(), "sqrt_y".to_owned(), "inv_x".to_owned()];
     let dir = tempfile::tempdir().unwrap();
-    let err = write_study(dir.path(), &p, &columns, "cfg-1", &rows[1..]).unwrap_err();
+    let err = write_study(dir.path(), &p, &columns, "cfg-1", &rows[..11]).unwrap_err();
     assert!(
         err.to_string().contains("11 rows for a study of 12 cases"),
         "{err}"
