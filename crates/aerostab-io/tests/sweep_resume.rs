@@ -75,17 +75,18 @@ fn killed_and_resumed_study_is_byte_identical() {
         &|_| {},
     )
     .unwrap();
-    // "Kill" during the first chunk (the flag stops the study after it), and
-    // tear the last line of the partial CSV as an interrupted write would.
+    // "Kill" during the second chunk (the flag stops the study there and the
+    // chunk's rows are dropped, so the first chunk's 256 remain), and tear
+    // the last line of the partial CSV as an interrupted write would.
     let flag = AtomicBool::new(false);
     let first = run_sweep(
         &plan(),
-        &runner(Some((&flag, 100))),
+        &runner(Some((&flag, 270))),
         &options(&parts, Some(&flag), false),
         &|_| {},
     )
     .unwrap();
-    assert!(first.interrupted && first.ran < 300, "{first:?}");
+    assert!(first.interrupted && first.ran == 256, "{first:?}");
     let partial = parts.join("cases.csv.partial");
     let text = std::fs::read(&partial).unwrap();
     std::fs::write(&partial, &text[..text.len() - 25]).unwrap();
