@@ -103,7 +103,7 @@ def main() -> None:
             threads_per_worker=1,
             processes=True,
             host="127.0.0.1",
-            dashboard_address=None,
+            dashboard_address="127.0.0.1:0",
         ) as cluster, Client(cluster) as client:
             print(f"  LocalCluster of {WORKERS} one-thread workers up in "
                   f"{time.perf_counter() - start:.1f} s; {n_batches} batches of "

@@ -17,7 +17,7 @@ use pyo3::types::PyDict;
 use pythonize::pythonize;
 
 use crate::config::Config;
-use crate::{config_error, detached, run_error};
+use crate::{abandonable, config_error, detached, run_error};
 
 /// The package's exception for a refusal (`ConfigError`) or a failed run (`RunError`).
 pub(crate) fn command_error(e: CommandError) -> PyErr {
@@ -127,9 +127,10 @@ pub fn validate<'py>(
     map: Vec<String>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let loaded = config.loaded()?;
-    let (flight, v) = detached(py, |_| {
-        let flight = read_record(&record, &map)?;
-        let v = data_commands::validate(&loaded, &flight)?;
+    let (for_run, path) = (loaded.clone(), record.clone());
+    let (flight, v) = abandonable(py, move || {
+        let flight = read_record(&path, &map)?;
+        let v = data_commands::validate(&for_run, &flight)?;
         Ok::<_, CommandError>((flight, v))
     })?
     .map_err(command_error)?;
@@ -153,13 +154,16 @@ pub fn identify<'py>(
     map: Vec<String>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let loaded = config.loaded()?;
-    let (flight, identification) = detached(py, |_| {
-        let flight = read_record(&record, &map)?;
+    let (for_run, path) = (loaded.clone(), record.clone());
+    let (text, sets) = (config.text.clone(), config.sets.clone());
+    // Levenberg–Marquardt cannot stop part-way: Ctrl-C leaves it to finish alone.
+    let (flight, identification) = abandonable(py, move || {
+        let flight = read_record(&path, &map)?;
         let free = free_keys(&free, &bounds)?;
         let setup = Setup {
-            loaded: &loaded,
-            text: &config.text,
-            sets: &config.sets,
+            loaded: &for_run,
+            text: &text,
+            sets: &sets,
         };
         let identification = data_commands::identify(&setup, &free, &flight.flight)?;
         Ok::<_, CommandError>((flight, identification))

@@ -168,6 +168,8 @@ def test_montecarlo_exceedance_is_the_gaussian_tail(paper):
 def test_bad_study_options_are_config_errors(paper):
     with pytest.raises(aerostab.ConfigError, match="--runs 0"):
         aerostab.montecarlo(paper, runs=0, dist={"run.phi0_deg": "normal(0,2)"})
+    with pytest.raises(aerostab.ConfigError, match="--runs -3"):
+        aerostab.montecarlo(paper, runs=-3, dist={"run.phi0_deg": "normal(0,2)"})
     with pytest.raises(aerostab.ConfigError, match="--level 2"):
         aerostab.montecarlo(paper, runs=4, dist={"run.phi0_deg": "normal(0,2)"}, level=2.0)
     with pytest.raises(aerostab.ConfigError, match="run.phi0_deg"):

@@ -18,14 +18,20 @@ FILES = ["study.json", "cases.csv", "cases.parquet"]
 
 
 @pytest.fixture(scope="module")
-def client():
+def cluster():
     with distributed.LocalCluster(
         n_workers=2,
         threads_per_worker=1,
         processes=True,
         host="127.0.0.1",
-        dashboard_address=None,
-    ) as cluster, distributed.Client(cluster) as c:
+        dashboard_address="127.0.0.1:0",
+    ) as cluster:
+        yield cluster
+
+
+@pytest.fixture(scope="module")
+def client(cluster):
+    with distributed.Client(cluster) as c:
         yield c
 
 
@@ -116,3 +122,13 @@ def test_a_study_resumes_from_its_parts(client, paper, tmp_path):
     # Another study in the same folder is refused, naming what differs.
     with pytest.raises(aerostab.ConfigError, match="another study"):
         aerostab.dask.sweep(client, paper, {"run.beta0_deg": "1,2"}, batch_size=300, path=path)
+
+
+def test_a_scheduler_address_or_none(cluster, paper):
+    # A scheduler given by its address (as a remote cluster is), and no
+    # client at all (a LocalCluster of this machine's own, closed after).
+    vary = {"run.beta0_deg": "linspace(5,50,40)"}
+    local = aerostab.sweep(paper, vary)
+    assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
+    assert aerostab.dask.sweep(cluster.scheduler_address, paper, vary, batch_size=16).equals(local)
+    assert aerostab.dask.sweep(None, paper, vary).equals(local)

@@ -219,6 +219,17 @@ def _mc_options(
     def number_or_none(v: float | None) -> float | None:
         return None if v is None else float(v)
 
+    # The counts are unsigned in the study spec: say so in the CLI's words.
+    from ._errors import ConfigError
+
+    for flag, value, what in [
+        ("--runs", runs, "at least 1 run per design point"),
+        ("--seed", seed, "a seed is a whole number ≥ 0"),
+        ("--bootstrap", bootstrap, "at least 1 resample (1000 is usual)"),
+    ]:
+        if int(value) < 0:
+            raise ConfigError(f"{flag} {value}: {what}")
+
     return {
         "runs": int(runs),
         "dists": [f"{k}={v}" for k, v in (dist or {}).items()],

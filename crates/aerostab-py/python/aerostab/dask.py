@@ -73,7 +73,7 @@ def _client(client: Any) -> Iterator[Any]:
             threads_per_worker=1,
             processes=True,
             host="127.0.0.1",
-            dashboard_address=None,
+            dashboard_address="127.0.0.1:0",
         ) as cluster, Client(cluster) as c:
             yield c
     elif isinstance(client, str):

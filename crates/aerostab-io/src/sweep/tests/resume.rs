@@ -211,7 +211,10 @@ fn refuses_to_overwrite_without_resume() {
     .unwrap();
     let partial = read(&dir.join(CSV_PARTIAL));
     let e = run(&p, &Toy::new(), &opts(dir, 1)).unwrap_err();
-    assert!(e.to_string().contains("partial study; resume it (--resume"), "{e}");
+    assert!(
+        e.to_string().contains("partial study; resume it (--resume"),
+        "{e}"
+    );
     assert_eq!(read(&dir.join(CSV_PARTIAL)), partial);
 }
 
