@@ -7,8 +7,9 @@
    creation `preset("paper").with_values({"run.duration_s": 1.0})`.
 2. The same Rust work, by criterion: `cargo bench -p aerostab-io --bench
    python_equivalent -- --noplot` (crates/aerostab-io/benches/
-   python_equivalent.rs: load, resolve, model, simulate, the 18 columns —
-   what the binding does per call, without the conversion to Python). Its
+   python_equivalent.rs: the copies of the parsed Config, model, simulate,
+   the 18 columns — what the binding does per call, without the conversion
+   to Python). Its
    medians are read from target/criterion/.../new/estimates.json, its
    fastest samples from sample.json.
 3. The overhead per call, for each case: Python − Rust, of the fastest
@@ -25,7 +26,7 @@
 
 Run it with the Python that has aerostab installed, from anywhere:
 
-    /tmp/pyenv/bin/python benches/python_overhead.py [--skip-cargo] [--sweep-cases N]
+    target/python-venv/bin/python benches/python_overhead.py [--skip-cargo] [--sweep-cases N]
 
 `--skip-cargo` reuses the estimates of the last `cargo bench` run instead
 of running it (about 40 s). Speed is measured here, never in tests; run it
@@ -131,7 +132,7 @@ def overhead_table(rust: dict[str, dict[str, float]]) -> None:
               f"{us(med - r_med)}   [{batches} x {number} calls]")
     print(f"  (of the Config check, {rust['config_check']['median'] * 1e6:.0f} µs in Rust, "
           f"loading the TOML and --set takes {rust['config_load']['median'] * 1e6:.0f} µs; "
-          "simulate loads and resolves the configuration again on every call)")
+          "a Config pays it once, when it is made, not per simulate)")
 
 
 def cli_binary() -> str:

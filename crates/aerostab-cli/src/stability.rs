@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use aerostab::Model;
-use aerostab::stability::turbulence::{response_spectra, stationary_response};
+use aerostab::stability::turbulence::{ResponseSummary, response_spectra, stationary_response};
 use aerostab::stability::{
     Analysis, Mode, analyse, find_crossing, nonlinear_check, steady, step_check,
 };
@@ -313,20 +313,9 @@ fn turbulence(
         write_figure(Path::new(dir), "psd", &svg)?;
         text += &format!("wrote {}/psd.csv, psd.svg, psd.png\n", dir.display());
     }
-    let value = json!({
-        "spectrum": name,
-        "sigma_u_m_s": i.sigma_u_m_s,
-        "sigma_v_m_s": i.sigma_v_m_s,
-        "scale_u_m": i.scale_u_m,
-        "scale_v_m": i.scale_v_m,
-        "body_length_m": spec.body_length_m,
-        "beta_rms_deg": rms.beta_rms_rad.to_degrees(),
-        "roll_rms_deg": rms.roll_rms_rad.to_degrees(),
-        "yaw_rate_rms_deg_s": rms.yaw_rate_rms_rad_s.to_degrees(),
-        "roll_rate_rms_deg_s": rms.roll_rate_rms_rad_s.to_degrees(),
-        "beta_peak_hz": peak(&beta),
-        "roll_peak_hz": peak(&roll),
-    });
+    let mut value = json!(ResponseSummary::new(&spec, &rms));
+    value["beta_peak_hz"] = json!(peak(&beta));
+    value["roll_peak_hz"] = json!(peak(&roll));
     Ok((value, text))
 }
 

@@ -3,14 +3,12 @@
 //! spectra.
 
 use aerostab::Model;
-use aerostab::stability::turbulence::{response_spectra, stationary_response};
+use aerostab::stability::turbulence::{ResponseSummary, response_spectra, stationary_response};
 use aerostab::stability::{analyse, steady};
-use aerostab::wind::Spectrum;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use pythonize::pythonize;
-use serde_json::json;
 
 use crate::config::Config;
 use crate::simulate::model_error;
@@ -80,22 +78,7 @@ pub fn stability<'py>(
         pythonize(py, &an).map_err(|e| run_error(e.to_string()))?,
     )?;
     if let (Some((rms, spectra)), Some(spec)) = (response, &spec) {
-        let i = &spec.intensity;
-        let value = json!({
-            "spectrum": match spec.spectrum {
-                Spectrum::Dryden => "dryden",
-                Spectrum::VonKarman => "von_karman",
-            },
-            "sigma_u_m_s": i.sigma_u_m_s,
-            "sigma_v_m_s": i.sigma_v_m_s,
-            "scale_u_m": i.scale_u_m,
-            "scale_v_m": i.scale_v_m,
-            "body_length_m": spec.body_length_m,
-            "beta_rms_deg": rms.beta_rms_rad.to_degrees(),
-            "roll_rms_deg": rms.roll_rms_rad.to_degrees(),
-            "yaw_rate_rms_deg_s": rms.yaw_rate_rms_rad_s.to_degrees(),
-            "roll_rate_rms_deg_s": rms.roll_rate_rms_rad_s.to_degrees(),
-        });
+        let value = ResponseSummary::new(spec, &rms);
         let t = pythonize(py, &value).map_err(|e| run_error(e.to_string()))?;
         let t = t.cast_into::<PyDict>()?;
         let column = |k: usize| {

@@ -24,7 +24,8 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 use crate::dynamics::{Model, State};
 use crate::wind::dryden::{INTENSITY, lyapunov};
-use crate::wind::{TurbulenceSpec, WindState};
+use crate::wind::{Spectrum, TurbulenceSpec, WindState};
+use serde::Serialize;
 
 /// RMS values of the stationary lateral response.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,6 +37,45 @@ pub struct TurbulenceResponse {
     /// RMS of the yaw rate ψ̇ and the roll rate φ̇, rad/s.
     pub yaw_rate_rms_rad_s: f64,
     pub roll_rate_rms_rad_s: f64,
+}
+
+/// The turbulence and the RMS response to it in degrees, as the CLI's
+/// `stability --turbulence --json` and the Python package report them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ResponseSummary {
+    /// `dryden` or `von_karman`, as `wind.turbulence.spectrum` names it.
+    pub spectrum: &'static str,
+    pub sigma_u_m_s: f64,
+    pub sigma_v_m_s: f64,
+    pub scale_u_m: f64,
+    pub scale_v_m: f64,
+    pub body_length_m: f64,
+    pub beta_rms_deg: f64,
+    pub roll_rms_deg: f64,
+    pub yaw_rate_rms_deg_s: f64,
+    pub roll_rate_rms_deg_s: f64,
+}
+
+impl ResponseSummary {
+    /// The summary of the response `rms` to the turbulence `spec`.
+    pub fn new(spec: &TurbulenceSpec, rms: &TurbulenceResponse) -> ResponseSummary {
+        let i = &spec.intensity;
+        ResponseSummary {
+            spectrum: match spec.spectrum {
+                Spectrum::Dryden => "dryden",
+                Spectrum::VonKarman => "von_karman",
+            },
+            sigma_u_m_s: i.sigma_u_m_s,
+            sigma_v_m_s: i.sigma_v_m_s,
+            scale_u_m: i.scale_u_m,
+            scale_v_m: i.scale_v_m,
+            body_length_m: spec.body_length_m,
+            beta_rms_deg: rms.beta_rms_rad.to_degrees(),
+            roll_rms_deg: rms.roll_rms_rad.to_degrees(),
+            yaw_rate_rms_deg_s: rms.yaw_rate_rms_rad_s.to_degrees(),
+            roll_rate_rms_deg_s: rms.roll_rate_rms_rad_s.to_degrees(),
+        }
+    }
 }
 
 /// The linearised model augmented with the gust filters: ż = Â z + B̂ w,
