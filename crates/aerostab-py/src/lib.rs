@@ -151,6 +151,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(config::preset, m)?)?;
     m.add_function(wrap_pyfunction!(config::preset_names, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate::metric_info, m)?)?;
     m.add_function(wrap_pyfunction!(stability::stability, m)?)?;
     m.add_function(wrap_pyfunction!(study::study_plan, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_study, m)?)?;

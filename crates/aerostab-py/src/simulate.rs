@@ -115,3 +115,10 @@ pub fn simulate<'py>(
     out.set_item("columns", arrays)?;
     Ok(out)
 }
+
+/// The metrics of a run, from the library's one table: name, the paper's
+/// symbol, unit, what it measures, when it is absent, the figure label.
+#[pyfunction]
+pub fn metric_info(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    pythonize(py, &aerostab::metrics::METRICS).map_err(|e| run_error(e.to_string()))
+}

@@ -314,3 +314,10 @@ def test_a_path_with_brackets_is_a_file(tmp_path):
     path = folder / "minimal.toml"
     path.write_text((ROOT / "examples" / "minimal.toml").read_text())
     assert aerostab.Config.from_toml(str(path)).name == str(path)
+
+
+def test_every_metric_is_described(paper):
+    # The library's one table names exactly the keys a run reports.
+    info = aerostab.metric_info()
+    assert [m["name"] for m in info] == list(aerostab.simulate(paper).metrics)
+    assert all(m["unit"] in ("s", "deg", "rad/s") and m["description"] for m in info)

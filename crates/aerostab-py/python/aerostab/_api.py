@@ -19,6 +19,7 @@ __all__ = [
     "MonteCarloResult",
     "SimulationResult",
     "StudyResult",
+    "metric_info",
     "montecarlo",
     "preset",
     "presets",
@@ -46,6 +47,14 @@ def presets() -> list[str]:
     return list(_core.preset_names())
 
 
+def metric_info() -> list[dict[str, str]]:
+    """What each key of ``SimulationResult.metrics`` (and each metric column
+    of a study) is: ``name``, the paper's ``symbol``, ``unit``,
+    ``description``, ``absent_when`` (why it can be None) and ``label``,
+    in the order of the paper's Figures 7 and 9–12."""
+    return list(_core.metric_info())
+
+
 # The columns of a time series, as in timeseries.csv, and the short names
 # a result also answers to.
 _ALIASES = {
@@ -68,7 +77,8 @@ class SimulationResult:
     float64 numpy arrays; ``result["roll_deg"]`` and the attributes ``t``,
     ``yaw``, ``beta``, ``roll``, ``yaw_rate``, ``roll_rate`` (degrees,
     seconds) read them. ``metrics`` holds the step-response metrics (None
-    where a metric is absent, e.g. a roll that never settles),
+    where a metric is absent, e.g. a yaw that never settles; what each is:
+    :func:`aerostab.metric_info`),
     ``derived`` the model's derived quantities, ``out_of_range`` every
     coefficient used beyond its fit range, ``integration`` the step counts.
     """

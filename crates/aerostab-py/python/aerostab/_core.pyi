@@ -58,6 +58,9 @@ def simulate(config: Config, wind: Any = None) -> dict[str, Any]:
     """One run: ``source``, ``columns`` (name → float64 array), ``metrics``,
     ``derived``, ``out_of_range``, ``integration``."""
 
+def metric_info() -> list[dict[str, str]]:
+    """The metrics: name, symbol, unit, description, absent_when, label."""
+
 def stability(config: Config, turbulence: bool = False) -> dict[str, Any]:
     """The stability analysis at the mean wind (and the turbulence response)."""
 
