@@ -59,6 +59,7 @@ pub mod stability;
 pub mod statistics;
 pub mod synthetic_flight;
 pub mod test_models;
+pub mod tether;
 pub mod trim;
 pub mod validation;
 pub mod wind;
