@@ -19,6 +19,7 @@ mod data;
 mod simulate;
 mod stability;
 mod study;
+mod tether;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex};
@@ -153,6 +154,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::metric_info, m)?)?;
     m.add_function(wrap_pyfunction!(stability::stability, m)?)?;
+    m.add_function(wrap_pyfunction!(tether::catenary, m)?)?;
     m.add_function(wrap_pyfunction!(study::study_plan, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_study, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_batch, m)?)?;

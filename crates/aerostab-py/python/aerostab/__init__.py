@@ -16,6 +16,7 @@ GIL released; Ctrl-C interrupts a long call.
   ``to_pandas``, ``to_arrow``, ``plot``)
 - :func:`sweep` → pyarrow Table; :func:`montecarlo` → :class:`MonteCarloResult`
 - :func:`stability` → dict (equilibrium, modes, turbulence response)
+- :func:`catenary` → dict (a tether line's statics: tensions, shape, stiffness)
 - :func:`fit`, :func:`validate`, :func:`identify`: coefficients and flight records
 - :mod:`aerostab.dask`: the same studies as Dask tasks on a cluster
 """
@@ -27,6 +28,7 @@ from ._api import (
     MonteCarloResult,
     SimulationResult,
     StudyResult,
+    catenary,
     metric_info,
     montecarlo,
     preset,
@@ -45,6 +47,7 @@ __all__ = [
     "SimulationResult",
     "StudyResult",
     "__version__",
+    "catenary",
     "fit",
     "identify",
     "metric_info",

@@ -17,6 +17,7 @@ from ._core import Config
 
 __all__ = [
     "MonteCarloResult",
+    "catenary",
     "SimulationResult",
     "StudyResult",
     "metric_info",
@@ -185,6 +186,32 @@ def stability(config: Config, turbulence: bool = False) -> dict[str, Any]:
     (deg²/Hz) as numpy arrays over ``frequency_hz``.
     """
     return _core.stability(config, turbulence)
+
+
+def catenary(
+    length_m: float,
+    weight_n_per_m: float,
+    ea_n: float,
+    x_m: float,
+    z_m: float,
+    nodes: int = 21,
+) -> dict[str, Any]:
+    """The statics of one tether line (docs/model.md §22): the elastic
+    catenary of unstretched length `length_m`, weight `weight_n_per_m` per
+    unstretched metre (N/m) and axial stiffness `ea_n` (N; ``math.inf`` for
+    an inextensible line), whose upper end is `x_m` across and `z_m` above
+    its lower end, fully suspended.
+
+    Returns the horizontal tension H and the vertical tensions at both ends
+    (``bottom_vertical_tension_n`` < 0 when the low point is inside the
+    span), both end tensions, the elastic stretch, the 2 × 2 stiffness of
+    the upper end (N/m, in x and z), and `nodes` points of the shape
+    (``s_m``, ``x_m``, ``z_m``, ``tension_n`` arrays) at equal unstretched
+    arc lengths from the lower end. Raises :class:`aerostab.ConfigError`
+    for a line or span that has no catenary (a span longer than the line
+    can reach, a negative length or weight).
+    """
+    return _core.catenary(length_m, weight_n_per_m, ea_n, x_m, z_m, nodes)
 
 
 def _axis(key: str, spec: Any) -> str:

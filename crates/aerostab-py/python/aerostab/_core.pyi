@@ -64,6 +64,16 @@ def metric_info() -> list[dict[str, str]]:
 def stability(config: Config, turbulence: bool = False) -> dict[str, Any]:
     """The stability analysis at the mean wind (and the turbulence response)."""
 
+def catenary(
+    length_m: float,
+    weight_n_per_m: float,
+    ea_n: float,
+    x_m: float,
+    z_m: float,
+    nodes: int = 21,
+) -> dict[str, Any]:
+    """The elastic catenary of one fully suspended tether line."""
+
 def study_plan(spec: str) -> dict[str, Any]:
     """A study's ``cases``, ``keys``, ``columns`` and ``fingerprint``."""
 
