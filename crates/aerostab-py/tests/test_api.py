@@ -3,13 +3,11 @@ that it does what the CLI does."""
 
 import json
 import math
-import os
 import pickle
 import signal
 import subprocess
 import sys
 import textwrap
-import threading
 import time
 
 import numpy as np
@@ -18,7 +16,7 @@ import pytest
 
 import aerostab
 
-from conftest import ROOT
+from conftest import ROOT, run_beside_a_ticking_thread
 
 
 def test_errors_are_value_and_runtime_errors():
@@ -192,27 +190,12 @@ def test_stability_in_turbulence(paper):
 
 
 def test_the_gil_is_released(paper):
-    # A Python thread counts while a study runs: with the GIL held it could
-    # not run at all until the call returned.
-    counts = []
-    stop = threading.Event()
-
-    def count():
-        n = 0
-        while not stop.is_set():
-            n += 1
-            time.sleep(0.001)
-        counts.append(n)
-
-    thread = threading.Thread(target=count)
-    thread.start()
-    start = time.perf_counter()
-    aerostab.sweep(paper, {"run.beta0_deg": "linspace(1,60,400)"}, threads=1)
-    elapsed = time.perf_counter() - start
-    stop.set()
-    thread.join()
-    # The thread ran throughout: at least a tenth of the ticks it could.
-    assert counts[0] > 0.1 * elapsed / 0.001, (counts, elapsed)
+    # A Python thread ticks while a study runs: at least a tenth of the
+    # ticks it could, where with the GIL held it would get none.
+    _, ticks, elapsed = run_beside_a_ticking_thread(
+        lambda: aerostab.sweep(paper, {"run.beta0_deg": "linspace(1,60,400)"}, threads=1)
+    )
+    assert ticks > 0.1 * elapsed / 0.001, (ticks, elapsed)
 
 
 def test_ctrl_c_stops_a_study_and_resume_finishes_it(tmp_path):

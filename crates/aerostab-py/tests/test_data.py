@@ -4,8 +4,6 @@ on data whose answer is known independently."""
 
 import math
 import pathlib
-import threading
-import time
 import warnings
 
 import numpy as np
@@ -13,6 +11,8 @@ import pytest
 
 import aerostab
 from aerostab._data import fit, identify, validate
+
+from conftest import run_beside_a_ticking_thread
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 CN_CFD = ROOT / "examples" / "cn_cfd.csv"
@@ -316,32 +316,18 @@ def test_identify_at_higher_noise_is_within_two_standard_errors_without_the_gil(
     # 95 % event; the record is fixed, so this is one such draw).
     # Meanwhile a Python thread counts: with the GIL held through the ~0.5 s
     # of model runs it could not run until the call returned.
-    counts = []
-    stop = threading.Event()
-
-    def count():
-        n = 0
-        while not stop.is_set():
-            n += 1
-            time.sleep(0.001)
-        counts.append(n)
-
-    thread = threading.Thread(target=count)
-    thread.start()
-    start = time.perf_counter()
-    r = identify(
-        paper.with_values({J: 30.0}),
-        SHIPPED_RECORD,
-        free=[J, "aero.roll_damping.coefficients[1]"],
+    r, ticks, elapsed = run_beside_a_ticking_thread(
+        lambda: identify(
+            paper.with_values({J: 30.0}),
+            SHIPPED_RECORD,
+            free=[J, "aero.roll_damping.coefficients[1]"],
+        )
     )
-    elapsed = time.perf_counter() - start
-    stop.set()
-    thread.join()
     for e, truth in zip(r["estimates"], [J_TRUE, -5.0e-3]):
         assert abs(e["estimate"] - truth) < 2.0 * e["standard_error"], e
     assert r["residual_sigma_deg"] / 0.3 == pytest.approx(1.0, abs=0.15)
     # The thread ran throughout: at least a tenth of the ticks it could.
-    assert counts[0] > 0.1 * elapsed / 0.001, (counts, elapsed)
+    assert ticks > 0.1 * elapsed / 0.001, (ticks, elapsed)
 
 
 def test_yaw_inertia_scale_and_added_inertia_cannot_be_told_apart(model, records):
