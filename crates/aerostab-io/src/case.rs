@@ -292,12 +292,12 @@ impl CaseOutcome {
             Some(self.payload_m[1]),
             Some(self.tether_point_m[0]),
             Some(self.tether_point_m[1]),
+            // A fold from +0: `sum` of no excursions is −0, written `-0`.
             Some(
                 self.simulation
                     .out_of_range
                     .iter()
-                    .map(|x| x.time_outside_s)
-                    .sum(),
+                    .fold(0.0, |total, x| total + x.time_outside_s),
             ),
         ]);
         row

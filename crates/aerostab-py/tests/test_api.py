@@ -304,3 +304,11 @@ def test_every_metric_is_described(paper):
     info = aerostab.metric_info()
     assert [m["name"] for m in info] == list(aerostab.simulate(paper).metrics)
     assert all(m["unit"] in ("s", "deg", "rad/s") and m["description"] for m in info)
+
+
+def test_no_time_outside_the_fit_range_is_plus_zero(paper):
+    # The preset's run stays inside every fit range: 0 s outside, written
+    # `0` (a sum of no excursions is −0 in IEEE arithmetic, written `-0`).
+    table = aerostab.sweep(paper, {"run.beta0_deg": [10.0]})
+    (value,) = table.column("out_of_range_s").to_pylist()
+    assert value == 0.0 and math.copysign(1.0, value) == 1.0
