@@ -6,12 +6,11 @@ use std::path::PathBuf;
 use std::sync::Mutex;
 
 use aerostab::optimum::OptimumError;
-use aerostab_io::case::{CaseError, CaseOutcome, CaseSetup, columns, key_paths};
+use aerostab_io::case::{CaseError, CaseOutcome, CaseSetup, columns};
 use aerostab_io::objective::Objective;
 use aerostab_io::optimize::{OptimizeError, optimize as optimize_keys};
-use aerostab_io::sweep::{
-    Axis, Bounds, CaseFailure, CaseRunner, Combine, Plan, Progress, SweepOptions, run_sweep,
-};
+use aerostab_io::study::{StudyRunner, StudySpec};
+use aerostab_io::sweep::{Bounds, CaseFailure, CaseRunner, Progress, SweepOptions, run_sweep};
 use aerostab_io::{ConfigError, KeyPath};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::json;
@@ -104,26 +103,20 @@ pub fn progress_bar(total: u64) -> ProgressBar {
 }
 
 pub fn sweep(args: &SweepArgs) -> Result<(), Failure> {
-    let setup = setup(&args.config)?;
-    let axes: Vec<Axis> = args
-        .vary
-        .iter()
-        .map(|v| Axis::parse(v).map_err(|e| Failure::input(e.to_string())))
-        .collect::<Result<_, _>>()?;
-    let names: Vec<String> = axes.iter().map(|a| a.key().to_owned()).collect();
-    let keys = key_paths(&names).map_err(|e| Failure::input(format!("--vary: {e}")))?;
-    let plan = Plan::new(
-        axes,
-        if args.zip {
-            Combine::Zip
-        } else {
-            Combine::Grid
-        },
-    )
-    .map_err(|e| Failure::input(e.to_string()))?;
-    if !plan.is_empty() {
-        setup.check_keys(&keys, &plan.values(0))?;
+    let (name, text) = read_source(&args.config)?;
+    let study = StudySpec {
+        name,
+        text,
+        sets: args.config.sets.clone(),
+        vary: args.vary.clone(),
+        zip: args.zip,
+        montecarlo: None,
     }
+    .prepare()?;
+    let StudyRunner::Sweep(cases) = &study.runner else {
+        return Err(Failure::run("a sweep prepared as another study"));
+    };
+    let (plan, keys, names) = (&study.plan, &cases.keys, study.plan.keys());
     let out = args
         .out
         .clone()
@@ -132,16 +125,16 @@ pub fn sweep(args: &SweepArgs) -> Result<(), Failure> {
         .map_err(|e| Failure::run(format!("cannot create {}: {e}", out.display())))?;
     // Figures for a one-parameter study of a readable size.
     let figures = keys.len() == 1 && plan.len() <= FIGURE_CASES;
-    let runner = Runner::new(setup.clone(), keys.clone(), figures);
+    let runner = Runner::new(cases.setup.clone(), keys.clone(), figures);
     let bar = progress_bar(plan.len() as u64);
     let options = SweepOptions {
         out_dir: &out,
         threads: args.threads,
         resume: args.resume,
-        fingerprint: setup.fingerprint(),
+        fingerprint: study.fingerprint.clone(),
         cancel: None,
     };
-    let summary = run_sweep(&plan, &runner, &options, &|p: Progress| {
+    let summary = run_sweep(plan, &runner, &options, &|p: Progress| {
         bar.set_position((p.done + p.skipped) as u64)
     })
     .map_err(|e| Failure::run(e.to_string()))?;
