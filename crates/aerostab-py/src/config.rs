@@ -44,8 +44,8 @@ impl Config {
     }
 
     /// The configuration parsed, overrides applied.
-    pub fn loaded(&self) -> PyResult<LoadedConfig> {
-        Ok(self.parsed.clone())
+    pub fn loaded(&self) -> LoadedConfig {
+        self.parsed.clone()
     }
 
     /// The aerostat and the run of the configuration.
@@ -169,7 +169,7 @@ impl Config {
     /// The derived quantities (`aerostab inspect --json`): masses, inertias,
     /// added masses, the layout and the dynamic pressure at the run's wind.
     fn inspect<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let config = self.loaded()?;
+        let config = &self.parsed;
         let (resolved, run) = config.resolved().map_err(|e| config_error(e.to_string()))?;
         let model = Model::new(&resolved.aerostat, run.pitch_rad)
             .map_err(|e| config_error(format!("{}: {e}", config.name())))?;

@@ -126,7 +126,7 @@ pub fn validate<'py>(
     record: PathBuf,
     map: Vec<String>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let loaded = config.loaded()?;
+    let loaded = config.loaded();
     let (for_run, path) = (loaded.clone(), record.clone());
     let (flight, v) = abandonable(py, move || {
         let flight = read_record(&path, &map)?;
@@ -153,7 +153,7 @@ pub fn identify<'py>(
     bounds: Vec<String>,
     map: Vec<String>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let loaded = config.loaded()?;
+    let loaded = config.loaded();
     let (for_run, path) = (loaded.clone(), record.clone());
     let (text, sets) = (config.text.clone(), config.sets.clone());
     // Levenberg–Marquardt cannot stop part-way: Ctrl-C leaves it to finish alone.

@@ -82,7 +82,7 @@ pub fn simulate<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let (loaded, (aerostat, run)) = match wind {
         Some(w) if !w.is_none() => {
-            let mut loaded = config.loaded()?;
+            let mut loaded = config.loaded();
             let record = wind_argument(&mut loaded, w)?;
             let (aerostat, mut run) = loaded.inputs().map_err(|e| config_error(e.to_string()))?;
             if let Some(w) = record {
@@ -90,7 +90,7 @@ pub fn simulate<'py>(
             }
             (loaded, (aerostat, run))
         }
-        _ => (config.loaded()?, config.inputs()),
+        _ => (config.loaded(), config.inputs()),
     };
     let model = Model::new(&aerostat, run.pitch_rad).map_err(|e| model_error(&loaded, &e))?;
     let sim = abandonable(py, move || simulate_model(&model, &run))?.map_err(|e| match e {

@@ -29,7 +29,7 @@ pub fn stability<'py>(
     config: &Config,
     turbulence: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let loaded = config.loaded()?;
+    let loaded = config.loaded();
     let name = loaded.name().to_owned();
     let (aerostat, run) = loaded.inputs().map_err(|e| config_error(e.to_string()))?;
     let wind = run.wind.mean();
