@@ -228,6 +228,16 @@ def test_ctrl_c_stops_a_study_and_resume_finishes_it(tmp_path):
     assert (out / "cases.csv.partial").exists() and not (out / "cases.csv").exists()
     done_before = sum(1 for _ in open(out / "cases.csv.partial")) - 1
     assert 0 < done_before < 20000
+    # Resumed, the study keeps the rows it had and runs only the rest: the
+    # finished CSV begins with the partial one's bytes, and every case is
+    # there once, in order.
+    partial = (out / "cases.csv.partial").read_bytes()
+    vary = {"run.beta0_deg": "linspace(1,60,20000)"}
+    result = aerostab.sweep(aerostab.preset(), vary, out=out, resume=True, table=False)
+    assert (result.skipped_resumed, result.ran) == (done_before, 20000 - done_before)
+    assert (out / "cases.csv").read_bytes().startswith(partial)
+    cases = pq.read_table(out / "cases.parquet").column("case").to_pylist()
+    assert cases == list(range(20000))
 
 
 def test_ctrl_c_interrupts_one_long_run():
